@@ -69,12 +69,23 @@ if(GRIDNAV_BUILD_TESTS OR GRIDNAV_BUILD_BENCHMARKS)
   endif()
 endif()
 
+# The OMPL adapter: OMPL's geometric planners on gridnav's exact validity and motion checks, for the
+# tests (OMPL solves what gridnav solves) and the planning benchmark (OMPL's planners as peers). Its
+# headers may name OMPL types; the core's never do.
+if(GRIDNAV_BUILD_TESTS OR GRIDNAV_BUILD_BENCHMARKS)
+  file(GLOB GRIDNAV_OMPL_ADAPTER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/ompl_adapter/src/*.cpp)
+  add_library(gridnav_ompl_adapter STATIC ${GRIDNAV_OMPL_ADAPTER_SOURCES})
+  target_include_directories(gridnav_ompl_adapter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp/ompl_adapter/include)
+  target_link_libraries(gridnav_ompl_adapter PUBLIC gridnav_core ${GRIDNAV_OMPL_TARGET})
+  target_compile_options(gridnav_ompl_adapter PRIVATE -Wall -Wextra)
+endif()
+
 if(GRIDNAV_BUILD_TESTS)
   enable_testing()
   find_package(doctest REQUIRED)
   file(GLOB GRIDNAV_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/cpp/*.cpp)
   add_executable(gridnav_tests ${GRIDNAV_TEST_SOURCES})
-  target_link_libraries(gridnav_tests PRIVATE gridnav_core doctest::doctest
+  target_link_libraries(gridnav_tests PRIVATE gridnav_core gridnav_ompl_adapter doctest::doctest
                         ${GRIDNAV_OCTOMAP_TARGETS} ${GRIDNAV_OMPL_TARGET})
   add_test(NAME gridnav_tests COMMAND gridnav_tests)
 endif()
@@ -94,4 +105,5 @@ if(GRIDNAV_BUILD_BENCHMARKS)
   add_executable(gridnav_plan_bench ${GRIDNAV_PLAN_BENCH_SOURCES})
   target_link_libraries(gridnav_plan_bench PRIVATE gridnav_core ${GRIDNAV_OMPL_TARGET})
   target_compile_options(gridnav_plan_bench PRIVATE -Wall -Wextra)
+  target_link_libraries(gridnav_plan_bench PRIVATE gridnav_ompl_adapter)  # OMPL's planners, exact checks
 endif()

@@ -10,8 +10,8 @@ while developing):
     python benchmarks/planning_bench.py [--bench-exe build/bench/gridnav_plan_bench] [--docs-dir docs] [--quick]
 
 Every planner gets the same steer distance, goal bias (0.05), goal radius and gridnav's exact
-validity checks (ompl_exact_setup.hpp); the planners of one problem run interleaved, seed by seed, in
-one process, so that machine noise hits all of them alike. Read the ratios; absolute times are
+validity checks (gridnav/ompl_exact_checks.hpp); the planners of one problem run interleaved, seed by
+seed, in one process, so that machine noise hits all of them alike. Read the ratios; absolute times are
 context only.
 """
 
@@ -33,9 +33,9 @@ from bench_tools import TargetCheck  # noqa: E402
 from planning_plots import plot_convergence, plot_first_solutions, plot_nearest, plot_scaling  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
-MOVINGAI_DIR = ROOT / "benchmarks" / "data" / "movingai"
+MOVINGAI_DIR = ROOT / "data" / "movingai"
 
-# (map, scenario): each scenario file holds the map's two longest queries (benchmarks/data/movingai).
+# (map, scenario): each scenario file holds the map's two longest queries (data/movingai).
 MOVINGAI = [
     ("arena.map", "arena.map.scen"),
     ("den312d.map", "den312d.map.scen"),
@@ -371,7 +371,7 @@ gridnav's RRT and RRT* beside OMPL's `RRT`, `RRTstar`, `InformedRRTstar` and `RR
 bias 0.05 (`setGoalBias`; RRTConnect has none) and goal region (within the goal radius of the goal
 point, with a free edge to it; the path then ends exactly at the goal point, as gridnav's does), and
 gridnav's exact checks: a state is valid on a free cell, an edge when `segment_is_free` accepts it
-both ways (`benchmarks/planning/ompl_exact_setup.hpp`; OMPL's own sampled motion check would let
+both ways (`cpp/ompl_adapter/include/gridnav/ompl_exact_checks.hpp`; OMPL's own sampled motion check would let
 paths clip corners). OMPL's other parameters are its defaults (RRTstar: k-nearest rewiring, rewire
 factor 1.1). {seeds} seeds per problem; in each seed the planners run one after the other in this
 process, in an order that rotates with the seed. Only `plan()` / `solve()` is timed; both sides set up
@@ -381,7 +381,7 @@ seconds is that of the best path it had found by then ((length - optimum) / opti
 path). Every returned path was checked with gridnav's directed exact check: all valid.
 
 The optimum is the shortest path of straight segments that gridnav's exact check accepts, from A*
-on the visibility graph of the blocked cells' convex corners (`benchmarks/planning/any_angle_optimum.cpp`).
+on the visibility graph of the blocked cells' convex corners (`cpp/src/any_angle_optimum.cpp`).
 On the canonical problem it equals `gridnav.shortest_path`'s; on the MovingAI maps it lies below the
 `.scen` files' 8-connected optimum, as an any-angle path may.
 
@@ -394,7 +394,7 @@ On the canonical problem it equals `gridnav.shortest_path`'s; on the MovingAI ma
 
 ### MovingAI maps: time to first solution (step {MOVINGAI_STEP:g}, goal radius {MOVINGAI_GOAL_RADIUS:g} cells)
 
-Maps and queries from `benchmarks/data/movingai` (the two longest queries of each map; query `#k` is
+Maps and queries from `data/movingai` (the two longest queries of each map; query `#k` is
 line k of its trimmed `.scen` file). Cells are 1 x 1, centred on the map's integer coordinates.
 Both RRTs find nearest vertices with OMPL's GNAT, so the comparison is of the planners, not of
 their nearest-neighbour structure.

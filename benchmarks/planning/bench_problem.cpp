@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "movingai_map.hpp"
+#include "gridnav/movingai.hpp"
 
 namespace gridnav::plan_bench {
 
@@ -18,12 +18,12 @@ BenchProblem canonical_problem() {
 
 BenchProblem movingai_problem(const std::string& map_path, const std::string& scen_path, int index, double step,
                               double goal_radius) {
-    const std::vector<movingai::Query> queries = movingai::load_scenario(scen_path);
+    const std::vector<MovingAIQuery> queries = read_movingai_scenario(scen_path);
     if (index < 0 || index >= static_cast<int>(queries.size())) {
         throw std::runtime_error(scen_path + " has no query " + std::to_string(index));
     }
-    const movingai::Query& q = queries[static_cast<std::size_t>(index)];
-    OccupancyGrid grid = movingai::load_map(map_path);
+    const MovingAIQuery& q = queries[static_cast<std::size_t>(index)];
+    OccupancyGrid grid = read_movingai_map(map_path);
     if (!grid.is_free_point(q.start.x(), q.start.y()) || !grid.is_free_point(q.goal.x(), q.goal.y())) {
         throw std::runtime_error(scen_path + ": query " + std::to_string(index) + " starts or ends on a blocked cell");
     }

@@ -17,11 +17,11 @@ struct BenchProblem {
     double octile_length;       // the .scen file's 8-connected optimum; NaN for the canonical problem
 };
 
-// The assignment's problem: 1000 x 1000 cells, the square 250..500, (70, 422) -> (658, 435), step
-// 25, goal radius 10 (CONVENTIONS.md).
+// The canonical problem: 1000 x 1000 cells, the square 250..500, (70, 422) -> (658, 435), step
+// 25, goal radius 10 (docs/conventions.md, python/gridnav/data/canonical.toml).
 BenchProblem canonical_problem();
 
-// Query `index` of a MovingAI scenario file on its map (movingai_map.hpp), with the given step and
+// Query `index` of a MovingAI scenario file on its map (gridnav/movingai.hpp), with the given step and
 // goal radius. Throws std::runtime_error for a missing query or a start or goal on a blocked cell.
 BenchProblem movingai_problem(const std::string& map_path, const std::string& scen_path, int index, double step,
                               double goal_radius);

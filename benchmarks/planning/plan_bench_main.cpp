@@ -23,8 +23,8 @@
 
 #include "../command_line.hpp"
 #include "../json_record.hpp"
-#include "any_angle_optimum.hpp"
 #include "bench_problem.hpp"
+#include "gridnav/any_angle_optimum.hpp"
 #include "nearest_neighbors_timing.hpp"
 #include "planner_runs.hpp"
 #include "planner_scaling.hpp"

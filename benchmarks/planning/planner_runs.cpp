@@ -12,9 +12,9 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
+#include "gridnav/ompl_exact_checks.hpp"
 #include "gridnav/rrt_planner.hpp"
 #include "gridnav/segment_check.hpp"
-#include "ompl_exact_setup.hpp"
 
 namespace gridnav::plan_bench {
 

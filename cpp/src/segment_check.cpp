@@ -1,10 +1,21 @@
 #include "gridnav/segment_check.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "gridnav/traversal.hpp"
 
 namespace gridnav {
+
+namespace {
+
+std::string coordinate(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return buf;
+}
+
+}  // namespace
 
 bool segment_is_free(const OccupancyGrid& grid, const Vector2& from, const Vector2& to) {
     const GridGeometry& g = grid.geometry();
@@ -22,6 +33,18 @@ bool segment_is_free(const OccupancyGrid& grid, const Vector2& from, const Vecto
         if (w.exit() > length) return true;
         w.step();
     }
+}
+
+std::string endpoint_problem(const OccupancyGrid& grid, const Vector2& p, const std::string& what) {
+    const GridGeometry& g = grid.geometry();
+    const std::string point = "(" + coordinate(p.x()) + ", " + coordinate(p.y()) + ")";
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) return what + " must be finite, got " + point;
+    if (!g.contains_point(p.x(), p.y())) {
+        return what + " " + point + " lies outside the map (" + std::to_string(g.width()) + " x " +
+               std::to_string(g.height()) + " cells)";
+    }
+    if (grid.occupied_unchecked(g.world_to_cell(p.x(), p.y()))) return what + " " + point + " lies on an occupied cell";
+    return {};
 }
 
 }  // namespace gridnav

@@ -1,25 +1,25 @@
-// OMPL's planners on gridnav's exact checks (benchmarks/planning/ompl_exact_setup.hpp): the set-up
+// OMPL's planners on gridnav's exact checks (the adapter gridnav/ompl_exact_checks.hpp): the set-up
 // checks states and edges exactly as gridnav does, and OMPL's RRT then solves the problems gridnav's
 // RRT solves, with paths that gridnav's exact check accepts. So the planning benchmark compares like
 // with like. OMPL's seed is set once, in test_main.cpp.
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
-#include "../../benchmarks/planning/movingai_map.hpp"
-#include "../../benchmarks/planning/ompl_exact_setup.hpp"
 #include "canonical_world.hpp"
+#include "gridnav/movingai.hpp"
+#include "gridnav/ompl_exact_checks.hpp"
 #include "gridnav/rrt_planner.hpp"
 #include "gridnav/segment_check.hpp"
 
@@ -28,13 +28,6 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace {
-
-// The MovingAI maps and queries the project ships (benchmarks/data/movingai), found from this file so
-// that the test runs from any working directory.
-std::string movingai_file(const std::string& name) {
-    return (std::filesystem::path(__FILE__).parent_path() / ".." / ".." / "benchmarks" / "data" / "movingai" / name)
-        .string();
-}
 
 struct Problem {
     std::string name;
@@ -49,8 +42,8 @@ std::vector<Problem> problems() {
     std::vector<Problem> p;
     p.push_back({"canonical", test::canonical_world(), Vector2(70, 422), Vector2(658, 435), 25.0, 10.0});
     for (const char* map : {"arena.map", "den312d.map"}) {
-        const movingai::Query q = movingai::load_scenario(movingai_file(std::string(map) + ".scen")).back();
-        p.push_back({map, movingai::load_map(movingai_file(map)), q.start, q.goal, 10.0, 2.0});
+        const MovingAIQuery q = read_movingai_scenario(test::movingai_file(std::string(map) + ".scen")).back();
+        p.push_back({map, read_movingai_map(test::movingai_file(map)), q.start, q.goal, 10.0, 2.0});
     }
     return p;
 }

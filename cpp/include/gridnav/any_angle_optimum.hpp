@@ -16,7 +16,7 @@
 #include "gridnav/occupancy_grid.hpp"
 #include "gridnav/types.hpp"
 
-namespace gridnav::plan_bench {
+namespace gridnav {
 
 struct AnyAngleOptimum {
     double length = 0.0;             // +inf when the goal cannot be reached
@@ -25,8 +25,10 @@ struct AnyAngleOptimum {
     long long segment_checks = 0;    // exact checks A* needed
 };
 
-// A* over the visibility graph (Euclidean heuristic, edges checked when first relaxed). The start and
-// goal must lie on free cells.
+// A* over the visibility graph (Euclidean heuristic, edges checked when first relaxed); start and goal
+// in world units. Building the graph visits every grid vertex and A* relaxes up to all pairs of
+// corners, so it suits benchmark-sized maps, not an inner loop. Throws std::invalid_argument naming
+// "start" or "goal" when one is non-finite, outside the grid or on an occupied cell.
 AnyAngleOptimum any_angle_optimum(const OccupancyGrid& grid, const Vector2& start, const Vector2& goal);
 
-}  // namespace gridnav::plan_bench
+}  // namespace gridnav

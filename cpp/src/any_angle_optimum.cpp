@@ -1,15 +1,17 @@
-#include "any_angle_optimum.hpp"
+#include "gridnav/any_angle_optimum.hpp"
 
 #include <algorithm>
 #include <functional>
 #include <limits>
 #include <queue>
+#include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "gridnav/segment_check.hpp"
 
-namespace gridnav::plan_bench {
+namespace gridnav {
 
 namespace {
 
@@ -46,6 +48,12 @@ std::vector<Vector2> convex_corners(const OccupancyGrid& grid) {
 }  // namespace
 
 AnyAngleOptimum any_angle_optimum(const OccupancyGrid& grid, const Vector2& start, const Vector2& goal) {
+    auto check = [&grid](const Vector2& p, const char* what) {
+        const std::string problem = endpoint_problem(grid, p, what);
+        if (!problem.empty()) throw std::invalid_argument("any_angle_optimum: " + problem);
+    };
+    check(start, "start");
+    check(goal, "goal");
     std::vector<Vector2> points{start, goal};
     const std::vector<Vector2> corners = convex_corners(grid);
     points.insert(points.end(), corners.begin(), corners.end());
@@ -92,4 +100,4 @@ AnyAngleOptimum any_angle_optimum(const OccupancyGrid& grid, const Vector2& star
     return result;
 }
 
-}  // namespace gridnav::plan_bench
+}  // namespace gridnav
