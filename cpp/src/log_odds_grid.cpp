@@ -10,16 +10,15 @@ namespace {
 void check_bounds(float clamp_min, float prior, float clamp_max, const char* caller) {
     if (std::isnan(clamp_min) || std::isnan(clamp_max) || !(clamp_min <= prior && prior <= clamp_max)) {
         throw std::invalid_argument(std::string(caller) + ": need clamp_min <= prior <= clamp_max, got " +
-                                    std::to_string(clamp_min) + ", " + std::to_string(prior) + ", " +
-                                    std::to_string(clamp_max));
+                                    format_number(clamp_min) + ", " + format_number(prior) + ", " +
+                                    format_number(clamp_max));
     }
 }
 
 void check_cell(const GridGeometry& g, const Cell& c, const char* caller) {
     if (!g.contains(c)) {
         throw std::out_of_range(std::string(caller) + ": cell (" + std::to_string(c.ix) + ", " +
-                                std::to_string(c.iy) + ") outside the " + std::to_string(g.width()) + " x " +
-                                std::to_string(g.height()) + " grid");
+                                std::to_string(c.iy) + ") outside the " + g.describe());
     }
 }
 }  // namespace
@@ -52,6 +51,23 @@ void LogOddsGrid::set_log_odds(const Cell& c, float value) {
 
 double LogOddsGrid::probability(const Cell& c) const { return log_odds_to_probability(log_odds(c)); }
 
+bool LogOddsGrid::is_known(const Cell& c) const {
+    check_cell(geometry_, c, "LogOddsGrid.is_known");
+    return is_known_value(data_(c.iy, c.ix));
+}
+
+void LogOddsGrid::fill_probabilities(double* out) const {
+    const float* in = data_.data();
+    const long long n = geometry_.cell_count();
+    for (long long i = 0; i < n; ++i) out[i] = log_odds_to_probability(in[i]);
+}
+
+void LogOddsGrid::fill_known_mask(bool* out) const {
+    const float* in = data_.data();
+    const long long n = geometry_.cell_count();
+    for (long long i = 0; i < n; ++i) out[i] = is_known_value(in[i]);
+}
+
 void LogOddsGrid::reset() { data_.setConstant(prior_); }
 
 double log_odds_to_probability(double log_odds) { return 1.0 / (1.0 + std::exp(-log_odds)); }
@@ -59,7 +75,7 @@ double log_odds_to_probability(double log_odds) { return 1.0 / (1.0 + std::exp(-
 double probability_to_log_odds(double probability) {
     if (!(probability > 0.0 && probability < 1.0)) {
         throw std::invalid_argument("probability_to_log_odds: probability must lie in (0, 1), got " +
-                                    std::to_string(probability));
+                                    format_number(probability));
     }
     return std::log(probability / (1.0 - probability));
 }

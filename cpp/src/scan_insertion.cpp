@@ -12,19 +12,100 @@
 
 namespace gridnav {
 
+const char* insert_mode_name(InsertMode mode) {
+    for (const InsertModeName& n : kInsertModeNames) {
+        if (n.mode == mode) return n.name;
+    }
+    throw std::invalid_argument("insert_mode_name: not an InsertMode");
+}
+
+InsertMode parse_insert_mode(const std::string& name, const char* caller) {
+    std::string canonical = name;
+    std::replace(canonical.begin(), canonical.end(), '_', '-');
+    std::string names;
+    for (const InsertModeName& n : kInsertModeNames) {
+        if (canonical == n.name) return n.mode;
+        names += std::string(names.empty() ? "" : " or ") + "'" + n.name + "'";
+    }
+    throw std::invalid_argument(std::string(caller) + ": mode must be " + names + ", got '" + name + "'");
+}
+
 namespace {
 
-void check_common(const LogOddsGrid& grid, const Vector2& origin, double max_range, const char* caller) {
+// How the messages of one call name its arguments: a single scan's "origin" and "ranges[5]", or
+// scan 3 of a batch's "origins[3]" and "ranges[3, 5]".
+struct ScanArgs {
+    const char* fn;
+    long long scan = -1;  // -1 for a single-scan call
+
+    std::string origin() const { return scan < 0 ? "origin" : "origins[" + std::to_string(scan) + "]"; }
+    std::string beam(const char* arg, long long k) const {
+        return std::string(arg) + "[" + (scan < 0 ? "" : std::to_string(scan) + ", ") + std::to_string(k) + "]";
+    }
+    // Endpoints are rows of one (N, 2) array in both calls; a batch also says whose they are.
+    std::string endpoint(Eigen::Index row) const {
+        return "endpoints[" + std::to_string(row) + "]" + (scan < 0 ? "" : " (scan " + std::to_string(scan) + ")");
+    }
+    std::invalid_argument error(const std::string& what) const { return std::invalid_argument(std::string(fn) + ": " + what); }
+};
+
+void check_max_range(double max_range, const char* fn) {
     if (std::isnan(max_range) || !(max_range > 0.0)) {
-        throw std::invalid_argument(std::string(caller) + ": max_range must be > 0, got " + std::to_string(max_range));
+        throw std::invalid_argument(std::string(fn) + ": max_range must be > 0, got " + format_number(max_range));
     }
+}
+
+void check_origin(const GridGeometry& g, const Vector2& origin, const ScanArgs& a) {
     if (!std::isfinite(origin.x()) || !std::isfinite(origin.y())) {
-        throw std::invalid_argument(std::string(caller) + ": origin must be finite");
+        throw a.error(a.origin() + " = " + format_point(origin.x(), origin.y()) + " must be finite");
     }
-    if (!grid.geometry().contains_point(origin.x(), origin.y())) {
-        throw std::invalid_argument(std::string(caller) + ": origin (" + std::to_string(origin.x()) + ", " +
-                                    std::to_string(origin.y()) + ") lies outside the grid");
+    if (!g.contains_point(origin.x(), origin.y())) {
+        throw a.error(a.origin() + " = " + format_point(origin.x(), origin.y()) + " lies outside the " + g.describe());
     }
+}
+
+void check_polar_beams(const double* angles_deg, const double* ranges, long long beam_count, const ScanArgs& a) {
+    for (long long k = 0; k < beam_count; ++k) {
+        if (!std::isfinite(angles_deg[k])) {
+            throw a.error(a.beam("angles_deg", k) + " = " + format_number(angles_deg[k]) + " must be finite");
+        }
+        if (std::isnan(ranges[k]) || ranges[k] < 0.0) {
+            throw a.error(a.beam("ranges", k) + " = " + format_number(ranges[k]) + " must be >= 0 (+inf for a miss)");
+        }
+    }
+}
+
+void check_endpoints(const PointsView& endpoints, Eigen::Index first, Eigen::Index end, const ScanArgs& a) {
+    for (Eigen::Index k = first; k < end; ++k) {
+        if (!std::isfinite(endpoints(k, 0)) || !std::isfinite(endpoints(k, 1))) {
+            throw a.error(a.endpoint(k) + " = " + format_point(endpoints(k, 0), endpoints(k, 1)) + " must be finite");
+        }
+    }
+}
+
+// offsets (S + 1): 0, never decreasing, N.
+void check_offsets(const OffsetsView& offsets, Eigen::Index scans, Eigen::Index endpoints, const char* fn) {
+    auto fail = [fn](const std::string& what) { return std::invalid_argument(std::string(fn) + ": " + what); };
+    if (offsets.size() != scans + 1) {
+        throw fail("offsets has " + std::to_string(offsets.size()) + " values, need one per scan and one more: " +
+                   std::to_string(scans + 1));
+    }
+    if (offsets[0] != 0) throw fail("offsets[0] = " + std::to_string(offsets[0]) + " must be 0");
+    for (Eigen::Index i = 0; i < scans; ++i) {
+        if (offsets[i + 1] < offsets[i]) {
+            throw fail("offsets[" + std::to_string(i + 1) + "] = " + std::to_string(offsets[i + 1]) + " < offsets[" +
+                       std::to_string(i) + "] = " + std::to_string(offsets[i]) + ": offsets must not decrease");
+        }
+    }
+    if (offsets[scans] != endpoints) {
+        throw fail("offsets[" + std::to_string(scans) + "] = " + std::to_string(offsets[scans]) +
+                   " must equal the number of endpoints, " + std::to_string(endpoints));
+    }
+}
+
+void add(InsertStats& total, const InsertStats& s) {
+    total.free_updates += s.free_updates;
+    total.occupied_updates += s.occupied_updates;
 }
 
 }  // namespace
@@ -99,7 +180,8 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
     };
 
     // The box of cells the beams can reach (a beam moves monotonically from the origin's cell to its
-    // end cell, the cell of its end point give or take one) and a bound on the cells they visit.
+    // end cell, the cell of its end point, or its exact end cell, give or take one) and a bound on the
+    // cells they visit.
     int box_x0 = oc.ix, box_x1 = oc.ix, box_y0 = oc.iy, box_y1 = oc.iy;
     double visit_bound = 0.0;
     for (const Beam& b : beams) {
@@ -111,7 +193,9 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
             visit_bound = std::numeric_limits<double>::infinity();
             continue;
         }
-        const Cell e = g.world_to_cell(origin.x() + b.direction.x() * b.length, origin.y() + b.direction.y() * b.length);
+        const Cell e = b.ends_in_cell ? b.end_cell
+                                      : g.world_to_cell(origin.x() + b.direction.x() * b.length,
+                                                        origin.y() + b.direction.y() * b.length);
         box_x0 = std::min(box_x0, e.ix - 1);
         box_x1 = std::max(box_x1, e.ix + 1);
         box_y0 = std::min(box_y0, e.iy - 1);
@@ -198,33 +282,76 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
     return stats;
 }
 
-InsertStats ScanInserter::insert_endpoints(LogOddsGrid& grid, const Vector2& origin, const Points2& endpoints,
-                                           double max_range) {
-    check_common(grid, origin, max_range, "insert_scan");
-    if (!endpoints.allFinite()) throw std::invalid_argument("insert_scan: endpoints must be finite");
-    return insert(grid, origin, endpoints.rows(), max_range, [&](long long k) {
-        const Vector2 v = endpoints.row(k).transpose() - origin;
-        const double length = v.norm();
-        // A zero-length beam ends in the origin's cell; its direction is then irrelevant.
-        const Vector2 d = length > 0.0 ? Vector2(v / length) : Vector2(1.0, 0.0);
-        return length <= max_range ? Beam{d, length, true} : Beam{d, max_range, false};
+InsertStats ScanInserter::insert_endpoints_unchecked(LogOddsGrid& grid, const Vector2& origin,
+                                                     const PointsView& endpoints, Eigen::Index first,
+                                                     Eigen::Index end, double max_range) {
+    const GridGeometry& g = grid.geometry();
+    return insert(grid, origin, end - first, max_range, [&](long long k) {
+        return endpoint_beam(g, origin, Vector2(endpoints(first + k, 0), endpoints(first + k, 1)), max_range);
     });
 }
 
-InsertStats ScanInserter::insert_polar(LogOddsGrid& grid, const Vector2& origin, const double* angles_deg,
-                                       const double* ranges, long long beam_count, double max_range) {
-    check_common(grid, origin, max_range, "insert_scan");
-    for (long long k = 0; k < beam_count; ++k) {
-        if (!std::isfinite(angles_deg[k])) throw std::invalid_argument("insert_scan: angles must be finite");
-        if (std::isnan(ranges[k]) || ranges[k] < 0.0) {
-            throw std::invalid_argument("insert_scan: ranges must be >= 0 (or +inf for a miss), got " +
-                                        std::to_string(ranges[k]) + " at beam " + std::to_string(k));
-        }
-    }
+InsertStats ScanInserter::insert_polar_unchecked(LogOddsGrid& grid, const Vector2& origin, const double* angles_deg,
+                                                 const double* ranges, long long beam_count, double max_range) {
     return insert(grid, origin, beam_count, max_range, [&](long long k) {
         const Vector2 d = direction_from_degrees(angles_deg[k]);
         return ranges[k] <= max_range ? Beam{d, ranges[k], true} : Beam{d, max_range, false};
     });
+}
+
+InsertStats ScanInserter::insert_endpoints(LogOddsGrid& grid, const Vector2& origin, const PointsView& endpoints,
+                                           double max_range) {
+    const ScanArgs args{"insert_scan_endpoints"};
+    check_max_range(max_range, args.fn);
+    check_origin(grid.geometry(), origin, args);
+    check_endpoints(endpoints, 0, endpoints.rows(), args);
+    return insert_endpoints_unchecked(grid, origin, endpoints, 0, endpoints.rows(), max_range);
+}
+
+InsertStats ScanInserter::insert_polar(LogOddsGrid& grid, const Vector2& origin, const double* angles_deg,
+                                       const double* ranges, long long beam_count, double max_range) {
+    const ScanArgs args{"insert_scan"};
+    check_max_range(max_range, args.fn);
+    check_origin(grid.geometry(), origin, args);
+    check_polar_beams(angles_deg, ranges, beam_count, args);
+    return insert_polar_unchecked(grid, origin, angles_deg, ranges, beam_count, max_range);
+}
+
+InsertStats ScanInserter::insert_scans(LogOddsGrid& grid, const PointsView& origins, const double* angles_deg,
+                                       const double* ranges, long long beam_count, double max_range) {
+    const char* fn = "insert_scans";
+    check_max_range(max_range, fn);
+    if (beam_count < 0) throw std::invalid_argument(std::string(fn) + ": beam_count must be >= 0, got " + std::to_string(beam_count));
+    for (Eigen::Index i = 0; i < origins.rows(); ++i) {
+        const ScanArgs args{fn, i};
+        check_origin(grid.geometry(), origins.row(i).transpose(), args);
+        check_polar_beams(angles_deg + i * beam_count, ranges + i * beam_count, beam_count, args);
+    }
+    InsertStats total;
+    for (Eigen::Index i = 0; i < origins.rows(); ++i) {
+        add(total, insert_polar_unchecked(grid, origins.row(i).transpose(), angles_deg + i * beam_count,
+                                          ranges + i * beam_count, beam_count, max_range));
+    }
+    return total;
+}
+
+InsertStats ScanInserter::insert_endpoint_scans(LogOddsGrid& grid, const PointsView& origins,
+                                                const PointsView& endpoints, const OffsetsView& offsets,
+                                                double max_range) {
+    const char* fn = "insert_endpoint_scans";
+    check_max_range(max_range, fn);
+    check_offsets(offsets, origins.rows(), endpoints.rows(), fn);
+    for (Eigen::Index i = 0; i < origins.rows(); ++i) {
+        const ScanArgs args{fn, i};
+        check_origin(grid.geometry(), origins.row(i).transpose(), args);
+        check_endpoints(endpoints, offsets[i], offsets[i + 1], args);
+    }
+    InsertStats total;
+    for (Eigen::Index i = 0; i < origins.rows(); ++i) {
+        add(total, insert_endpoints_unchecked(grid, origins.row(i).transpose(), endpoints, offsets[i], offsets[i + 1],
+                                              max_range));
+    }
+    return total;
 }
 
 }  // namespace gridnav

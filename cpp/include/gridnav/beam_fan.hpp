@@ -7,6 +7,10 @@
 
 namespace gridnav {
 
+// S robot poses, one per row: x, y (world units) and heading_deg (degrees, from +x toward +y).
+using Poses3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using PosesView = Eigen::Ref<const Poses3>;
+
 class BeamFan {
 public:
     // Throws std::invalid_argument for beam_count < 1, a non-finite step, or max_range <= 0.
@@ -25,7 +29,17 @@ public:
     // pose or a position outside the world.
     std::vector<double> simulate(const OccupancyGrid& world, double x, double y, double heading_deg) const;
 
+    // simulate() for every pose (S, 3): ranges (S * beam_count), scan after scan, each bit for bit
+    // what simulate() returns. Every pose is checked before the first is simulated; throws
+    // std::invalid_argument naming the pose's index and value.
+    std::vector<double> simulate_many(const OccupancyGrid& world, const PosesView& poses) const;
+    // The same into a caller's buffer of S * beam_count values.
+    void simulate_many(const OccupancyGrid& world, const PosesView& poses, double* ranges_out) const;
+
 private:
+    // One scan into ranges_out (beam_count values); the pose has been checked.
+    void simulate_into(const OccupancyGrid& world, double x, double y, double heading_deg, double* ranges_out) const;
+
     int beam_count_;
     double step_deg_;
     double max_range_;

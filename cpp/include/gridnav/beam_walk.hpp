@@ -2,6 +2,7 @@
 // Walking one beam of a scan over the cells it measures. Scan insertion is built on it, and so is
 // anything that must visit exactly the same cells (the benchmarks' traversal floor).
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "gridnav/grid_geometry.hpp"
@@ -11,12 +12,47 @@
 namespace gridnav {
 
 // A beam from a scan's origin: its unit direction and the length that decides its cells (the range
-// for a hit, max_range for a miss).
+// for a hit, max_range for a miss). A hit given by its endpoint also carries the cell it ends in
+// (endpoint_beam below), and then that cell, not the length, decides where the walk ends.
 struct Beam {
     Vector2 direction;
     double length;
     bool hit;
+    bool ends_in_cell = false;  // end_cell is set: walk to it by counting steps
+    Cell end_cell{};
 };
+
+// The cell a beam from `origin` enters at its endpoint `end`, decided from the endpoint's
+// coordinates alone.
+//
+// Why not from distances: the walker's distances to cell boundaries are rounded, and so is
+// |end - origin|, so comparing them puts an endpoint that lies exactly on a cell boundary on either
+// side of it depending on the rounding of the direction (most laser endpoints in float32 at
+// centimetre cells lie on boundaries often enough to matter). Exactly: per axis,
+// q = (end - grid origin) / resolution as world_to_cell computes it (GridGeometry::grid_x); the index
+// is floor(q), except on a boundary (q an integer) when the beam moves toward smaller coordinates on
+// that axis (end < origin), where it enters the cell below: floor(q) - 1. A beam moving exactly
+// along a boundary (no motion on that axis) keeps the half-open rule, floor(q). An endpoint on a
+// cell corner gets both rules at once: the diagonal cell the beam enters there (the walker reaches
+// it through the cell beside it in y, its tie rule, and that cell is freed like any other before it).
+inline Cell entered_cell(const GridGeometry& g, const Vector2& origin, const Vector2& end) {
+    auto index = [](double q, bool decreasing) {
+        const double f = std::floor(q);
+        return GridGeometry::cell_index(f) - (decreasing && f == q ? 1 : 0);
+    };
+    return Cell{index(g.grid_x(end.x()), end.x() < origin.x()), index(g.grid_y(end.y()), end.y() < origin.y())};
+}
+
+// The beam of a scan given by its endpoint: a hit ending in entered_cell() when |end - origin| <=
+// max_range, otherwise a miss cut at max_range by distance (as for a polar scan). A zero-length
+// beam ends in the origin's cell; its direction is then irrelevant.
+inline Beam endpoint_beam(const GridGeometry& g, const Vector2& origin, const Vector2& end, double max_range) {
+    const Vector2 v = end - origin;
+    const double length = v.norm();
+    const Vector2 d = length > 0.0 ? Vector2(v / length) : Vector2(1.0, 0.0);
+    if (!(length <= max_range)) return Beam{d, max_range, false};
+    return Beam{d, length, true, true, entered_cell(g, origin, end)};
+}
 
 // True when every cell the walk can visit lies inside the grid: the beam's bounding box, widened by
 // a cell on each side (far more than the walk's rounding), is inside. False for an infinite length.
@@ -29,13 +65,57 @@ inline bool beam_stays_inside(const GridGeometry& g, const Vector2& origin, cons
            std::min(origin.y(), ey) >= g.origin_y() + r && std::max(origin.y(), ey) < g.origin_y() + (g.height() - 1) * r;
 }
 
-// Calls on_free(walker) on each cell the beam crosses before the cell it is in at its length (the
-// cells whose exit distance is <= length), then, for a hit, on_end(walker) on that cell. Cells
-// outside the grid are never visited: the walk stops where the beam leaves the grid. The origin must
-// lie inside the grid.
+namespace detail {
+
+// walk_beam for a beam that ends in a known cell E. The walker is a monotone 4-connected staircase,
+// so E is |E.ix - o.ix| + |E.iy - o.iy| steps from the origin's cell o: the cells before are the
+// walk's first that many, whatever the rounding of the distances. Near a float tie the walker's
+// staircase may pass beside E rather than through it; E is still the end cell, and it is never among
+// the cells before (they are fewer steps from o). Each cell of the walk stays within a cell of the
+// box from o to E, so when that box widened by one is inside the grid no step needs a bounds test.
+template <class OnFree, class OnEnd>
+inline void walk_to_end_cell(const GridGeometry& g, const Beam& b, CellWalker& w, OnFree& on_free, OnEnd& on_end) {
+    const Cell o = w.cell();
+    const Cell e = b.end_cell;
+    const long long steps = std::abs(static_cast<long long>(e.ix) - o.ix) + std::abs(static_cast<long long>(e.iy) - o.iy);
+    if (std::min(o.ix, e.ix) >= 1 && std::max(o.ix, e.ix) <= g.width() - 2 && std::min(o.iy, e.iy) >= 1 &&
+        std::max(o.iy, e.iy) <= g.height() - 2) {
+        for (long long k = 0; k < steps; ++k) {
+            on_free(w);
+            w.step();
+        }
+    } else {
+        for (long long k = 0; k < steps; ++k) {
+            if (!w.inside()) return;
+            on_free(w);
+            w.step();
+        }
+        if (!g.contains(e)) return;
+    }
+    if (w.cell() == e) {
+        on_end(w);
+    } else {
+        // The rare near-tie: a walker standing in E (its centre maps back to E for any sane grid).
+        const Vector2 c = g.cell_center(e);
+        on_end(CellWalker(g, c.x(), c.y(), b.direction.x(), b.direction.y()));
+    }
+}
+
+}  // namespace detail
+
+// Calls on_free(walker) on each cell the beam crosses before its end cell, then, for a hit,
+// on_end(walker) on the end cell. The end cell is b.end_cell when the beam carries one (an endpoint,
+// see entered_cell); otherwise it is the cell the beam is in at its length, and the cells before it
+// are those whose exit distance is <= length (a polar range, and every miss). Cells outside the grid
+// are never visited: the walk stops where the beam leaves the grid. The origin must lie inside the
+// grid.
 template <class OnFree, class OnEnd>
 inline void walk_beam(const GridGeometry& g, const Vector2& origin, const Beam& b, OnFree&& on_free, OnEnd&& on_end) {
     CellWalker w(g, origin.x(), origin.y(), b.direction.x(), b.direction.y());
+    if (b.ends_in_cell) {
+        detail::walk_to_end_cell(g, b, w, on_free, on_end);
+        return;
+    }
     if (beam_stays_inside(g, origin, b)) {
         // The same walk without the four bounds tests of every step: most beams of a scan need none.
         while (w.exit() <= b.length) {

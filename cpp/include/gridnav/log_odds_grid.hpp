@@ -9,7 +9,8 @@ namespace gridnav {
 
 // Every cell starts at the prior log-odds. An update adds a measurement's log-likelihood ratio and
 // clamps the result to [clamp_min, clamp_max] (float arithmetic, as OctoMap). A cell is "unknown"
-// while its value equals the prior exactly.
+// while its value equals the prior exactly: is_known_value() is that rule, and everything that asks
+// (the known mask, thresholding for a planner) asks it.
 class LogOddsGrid {
 public:
     // Default clamping bounds: far beyond what a few dozen updates of the canonical model reach, so
@@ -33,6 +34,15 @@ public:
     float log_odds(const Cell& c) const;
     void set_log_odds(const Cell& c, float value);
     double probability(const Cell& c) const;
+    // Known: observed, i.e. its value differs from the prior. Throws std::out_of_range outside the grid.
+    bool is_known(const Cell& c) const;
+    // The rule itself, for a value of this grid.
+    bool is_known_value(float log_odds) const { return log_odds != prior_; }
+
+    // Whole-grid conversions into a caller's buffer of cell_count() values, row-major [iy, ix] (the
+    // layout of data()): occupancy probabilities, and is_known_value per cell.
+    void fill_probabilities(double* out) const;
+    void fill_known_mask(bool* out) const;
 
     // Bayes update of one cell inside the grid (unchecked: the caller has checked the index).
     void add(long long linear_index, float update) {

@@ -19,8 +19,8 @@ public:
     const GridGeometry& geometry() const { return geometry_; }
 
     // Marks occupied every cell whose centre lies in the closed box [x_min, x_max] x [y_min, y_max]
-    // (world units). Returns how many cells of the grid that box covers. Throws
-    // std::invalid_argument for non-finite bounds or x_min > x_max or y_min > y_max.
+    // (world units; GridGeometry::cells_in_box). Returns how many cells of the grid that box covers.
+    // Throws std::invalid_argument for non-finite bounds or x_min > x_max or y_min > y_max.
     long long add_rectangle(double x_min, double y_min, double x_max, double y_max);
 
     // Single-cell access; throws std::out_of_range outside the grid.
@@ -35,8 +35,8 @@ public:
     const OccupancyMatrix& data() const { return data_; }
     long long occupied_count() const;
 
-    // A cell is occupied when its probability exceeds occupied_above; cells still at the prior
-    // (never observed) follow the policy. Throws std::invalid_argument unless 0 < occupied_above < 1.
+    // A cell is occupied when its probability exceeds occupied_above; unknown cells
+    // (LogOddsGrid::is_known_value) follow the policy. Throws std::invalid_argument unless 0 < occupied_above < 1.
     static OccupancyGrid from_log_odds(const LogOddsGrid& grid, double occupied_above, UnknownPolicy unknown);
 
 private:
