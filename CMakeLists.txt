@@ -96,14 +96,30 @@ endif()
 # planners live in libompl like its nearest-neighbour structures, and their Boost headers come with
 # libompl-dev, so the same OMPL target serves.
 if(GRIDNAV_BUILD_BENCHMARKS)
+  # Both executables print JSON lines with nlohmann-json and parse their command lines with CLI11
+  # (header-only, Debian packages nlohmann-json3-dev and libcli11-dev). libcli11-dev 2.1 (Debian 12)
+  # ships a CMake config; where an install has only the headers, the header alone serves.
+  find_package(nlohmann_json 3 REQUIRED)
+  find_package(CLI11 CONFIG QUIET)
+  if(TARGET CLI11::CLI11)
+    set(GRIDNAV_CLI11_TARGET CLI11::CLI11)
+  else()
+    find_path(GRIDNAV_CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+    add_library(gridnav_cli11 INTERFACE)
+    target_include_directories(gridnav_cli11 SYSTEM INTERFACE ${GRIDNAV_CLI11_INCLUDE_DIR})
+    set(GRIDNAV_CLI11_TARGET gridnav_cli11)
+  endif()
+  message(STATUS "gridnav: nlohmann-json ${nlohmann_json_VERSION}; CLI11 via ${GRIDNAV_CLI11_TARGET} ${CLI11_VERSION}")
+  set(GRIDNAV_BENCH_IO_TARGETS nlohmann_json::nlohmann_json ${GRIDNAV_CLI11_TARGET})
+
   file(GLOB GRIDNAV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/cpp/*.cpp)
   add_executable(gridnav_bench ${GRIDNAV_BENCH_SOURCES})
-  target_link_libraries(gridnav_bench PRIVATE gridnav_core ${GRIDNAV_OCTOMAP_TARGETS})
+  target_link_libraries(gridnav_bench PRIVATE gridnav_core ${GRIDNAV_OCTOMAP_TARGETS} ${GRIDNAV_BENCH_IO_TARGETS})
   target_compile_options(gridnav_bench PRIVATE -Wall -Wextra)
 
   file(GLOB GRIDNAV_PLAN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/planning/*.cpp)
   add_executable(gridnav_plan_bench ${GRIDNAV_PLAN_BENCH_SOURCES})
-  target_link_libraries(gridnav_plan_bench PRIVATE gridnav_core ${GRIDNAV_OMPL_TARGET})
+  target_link_libraries(gridnav_plan_bench PRIVATE gridnav_core ${GRIDNAV_OMPL_TARGET} ${GRIDNAV_BENCH_IO_TARGETS})
   target_compile_options(gridnav_plan_bench PRIVATE -Wall -Wextra)
   target_link_libraries(gridnav_plan_bench PRIVATE gridnav_ompl_adapter)  # OMPL's planners, exact checks
 endif()

@@ -50,8 +50,20 @@ cpp-test: build/cpp/.configured
 py-test: $(VENV)/.installed
 	$(PY) -m pytest -q
 
+# What only the benchmark executables need (header-only): nlohmann-json writes their JSON lines,
+# CLI11 parses their command lines. Installed like APT_PACKAGES, only when one is missing.
+BENCH_APT_PACKAGES := nlohmann-json3-dev libcli11-dev
+
+build/.bench-apt-done:
+	@missing=""; for p in $(BENCH_APT_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages for the benchmarks:$$missing"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
+	fi
+	@mkdir -p build && touch $@
+
 # The benchmarks have their own build directory, so that gridnav_bench is not built by `make test`.
-build/bench/.configured: build/.apt-done CMakeLists.txt
+build/bench/.configured: build/.apt-done build/.bench-apt-done CMakeLists.txt
 	cmake -S . -B build/bench -DGRIDNAV_BUILD_BENCHMARKS=ON -DCMAKE_BUILD_TYPE=Release
 	touch $@
 

@@ -1,19 +1,14 @@
 // gridnav_bench: the C++ side of `make bench` (benchmarks/run_all.py drives it). Each command prints
-// one JSON object per line.
+// one JSON object per line; `gridnav_bench COMMAND --help` lists its options and their defaults.
 //
 //   gridnav_bench machine
-//   gridnav_bench mapping --variant NAME --range R [--scans N] [--beams B] [--map M] [--seed S] [--empty]
-//                         [--count]
-//   gridnav_bench dump-scans --range R --out DIR [--scans N] [--beams B] [--map M] [--seed S] [--empty]
-//   gridnav_bench scaling --axis beams|range|map --values V1,V2,... [--range R] [--scans N] [--beams B]
-//                         [--map M] [--seed S] [--empty] [--repetitions K]
-// --empty: a world without obstacles (every beam a miss of the full range).
-#include <cstdio>
-#include <cstdlib>
+//   gridnav_bench mapping --variant NAME [WORKLOAD] [--count]
+//   gridnav_bench dump-scans --out DIR [WORKLOAD]
+//   gridnav_bench scaling --axis beams|range|map --values V1,V2,... [WORKLOAD] [--repetitions K]
+//
+// WORKLOAD: [--range R] [--scans N] [--beams B] [--map M] [--seed S] [--empty]; --empty is a world
+// without obstacles (every beam a miss of the full range).
 #include <fstream>
-#include <iostream>
-#include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,7 +16,7 @@
 #include "gridnav/grid_geometry.hpp"
 #include "gridnav/log_odds_grid.hpp"
 #include "../command_line.hpp"
-#include "../json_record.hpp"
+#include "../json_lines.hpp"
 #include "mapping_variants.hpp"
 #include "mapping_workload.hpp"
 #include "measurement.hpp"
@@ -32,20 +27,36 @@ using namespace gridnav::bench;
 
 namespace {
 
-using bench_cli::Options;
-using bench_io::JsonRecord;
-using bench_cli::option;
-using bench_cli::parse_options;
+using bench_io::JsonLine;
+using bench_io::print_json_line;
 
-WorkloadSpec spec_from(const Options& o) {
-    WorkloadSpec s;
-    s.map_cells = std::stoi(option(o, "map", "1000"));
-    s.scans = std::stoi(option(o, "scans", "1000"));
-    s.beams = std::stoi(option(o, "beams", "360"));
-    s.max_range = std::stod(option(o, "range", "50"));
-    s.seed = std::stoull(option(o, "seed", "1"));
-    s.obstacles = option(o, "empty", "0") != "1";
-    return s;
+struct MappingOptions {
+    WorkloadSpec spec;
+    std::string variant;
+    bool count_octomap_updates = false;
+};
+
+struct DumpScansOptions {
+    WorkloadSpec spec;
+    std::string out_dir;
+};
+
+struct ScalingOptions {
+    WorkloadSpec spec;
+    std::string axis;
+    std::vector<double> values;
+    int repetitions = 3;
+};
+
+// The options that describe a workload; their defaults are `spec`'s values when this is called.
+void add_workload_options(CLI::App& command, WorkloadSpec& spec) {
+    command.add_option("--range", spec.max_range, "maximum range of a beam, cells")->check(bench_cli::kPositive);
+    command.add_option("--scans", spec.scans, "scans inserted")->check(bench_cli::kPositive);
+    command.add_option("--beams", spec.beams, "beams per scan, over the full circle")->check(bench_cli::kPositive);
+    command.add_option("--map", spec.map_cells, "the map is MAP x MAP cells")->check(bench_cli::kPositive);
+    command.add_option("--seed", spec.seed, "seed of the world and the poses")->check(bench_cli::kNonNegative);
+    command.add_flag_callback("--empty", [&spec] { spec.obstacles = false; },
+                              "a world without obstacles: every beam a miss of the full range");
 }
 
 void write_doubles(const std::string& path, const double* data, std::size_t n) {
@@ -56,78 +67,69 @@ void write_doubles(const std::string& path, const double* data, std::size_t n) {
 
 int machine() {
     const GridGeometry canonical(1000, 1000, 1.0, 0.5, 0.5);
-    std::cout << JsonRecord()
-                     .add("compiler", "g++ " __VERSION__)
-                     .add("canonical_grid_bytes", static_cast<long long>(LogOddsGrid(canonical).memory_bytes()))
-                     .str()
-              << "\n";
+    print_json_line(JsonLine{
+        {"compiler", "g++ " __VERSION__},
+        {"canonical_grid_bytes", static_cast<long long>(LogOddsGrid(canonical).memory_bytes())},
+    });
     return 0;
 }
 
-int mapping(const Options& o) {
-    const Variant v = parse_variant(option(o, "variant", ""));
-    const WorkloadSpec spec = spec_from(o);
+int mapping(const MappingOptions& o) {
+    const Variant v = parse_variant(o.variant);
+    const WorkloadSpec& spec = o.spec;
     const MappingWorkload w = make_mapping_workload(spec);
     const bool octomap = v == Variant::OctomapCloud || v == Variant::OctomapRay;
     const OctomapScans clouds = octomap ? make_octomap_scans(w) : OctomapScans{};
-    const VariantResult r = run_variant(v, w, clouds, option(o, "count", "0") == "1");
-    std::cout << JsonRecord()
-                     .add("variant", variant_name(v))
-                     .add("map_cells", spec.map_cells)
-                     .add("scans", spec.scans)
-                     .add("beams", spec.beams)
-                     .add("range", spec.max_range)
-                     .add("hits", w.hits)
-                     .add("rays", r.rays)
-                     .add("seconds", r.seconds)
-                     .add("cell_updates", r.cell_updates)
-                     .add("map_bytes", r.map_bytes)
-                     .add("scratch_bytes", r.scratch_bytes)
-                     .add("checksum", r.checksum)
-                     .add("peak_rss_bytes", peak_rss_bytes())
-                     .str()
-              << "\n";
+    const VariantResult r = run_variant(v, w, clouds, o.count_octomap_updates);
+    print_json_line(JsonLine{
+        {"variant", variant_name(v)},
+        {"map_cells", spec.map_cells},
+        {"scans", spec.scans},
+        {"beams", spec.beams},
+        {"range", spec.max_range},
+        {"hits", w.hits},
+        {"rays", r.rays},
+        {"seconds", r.seconds},
+        {"cell_updates", r.cell_updates},
+        {"map_bytes", r.map_bytes},
+        {"scratch_bytes", r.scratch_bytes},
+        {"checksum", r.checksum},
+        {"peak_rss_bytes", peak_rss_bytes()},
+    });
     return 0;
 }
 
 // The same scans for the Python batch measurement: raw float64 files origins (S, 2), angles (S, B)
 // and ranges (S, B), row-major.
-int dump_scans(const Options& o) {
-    const WorkloadSpec spec = spec_from(o);
-    const std::string dir = option(o, "out", "");
-    if (dir.empty()) throw std::invalid_argument("dump-scans needs --out DIR");
+int dump_scans(const DumpScansOptions& o) {
+    const WorkloadSpec& spec = o.spec;
     const MappingWorkload w = make_mapping_workload(spec);
-    write_doubles(dir + "/origins.f64", w.origins.data(), static_cast<std::size_t>(w.origins.size()));
-    write_doubles(dir + "/angles.f64", w.angles.data(), w.angles.size());
-    write_doubles(dir + "/ranges.f64", w.ranges.data(), w.ranges.size());
-    std::cout << JsonRecord().add("scans", spec.scans).add("beams", spec.beams).add("range", spec.max_range)
-                     .add("map_cells", spec.map_cells).add("hits", w.hits).str()
-              << "\n";
+    write_doubles(o.out_dir + "/origins.f64", w.origins.data(), static_cast<std::size_t>(w.origins.size()));
+    write_doubles(o.out_dir + "/angles.f64", w.angles.data(), w.angles.size());
+    write_doubles(o.out_dir + "/ranges.f64", w.ranges.data(), w.ranges.size());
+    print_json_line(JsonLine{
+        {"scans", spec.scans},
+        {"beams", spec.beams},
+        {"range", spec.max_range},
+        {"map_cells", spec.map_cells},
+        {"hits", w.hits},
+    });
     return 0;
 }
 
-int scaling(const Options& o) {
-    const ScalingAxis axis = parse_axis(option(o, "axis", ""));
-    std::vector<double> values;
-    std::stringstream list(option(o, "values", ""));
-    for (std::string item; std::getline(list, item, ',');) values.push_back(std::stod(item));
-    if (values.empty()) throw std::invalid_argument("scaling needs --values V1,V2,...");
-    WorkloadSpec base = spec_from(o);
-    if (o.find("scans") == o.end()) base.scans = 200;
-    const int reps = std::stoi(option(o, "repetitions", "3"));
-    for (const ScalingPoint& p : run_scaling(axis, values, base, reps)) {
-        std::cout << JsonRecord()
-                         .add("axis", option(o, "axis", ""))
-                         .add("value", p.value)
-                         .add("rays", p.rays)
-                         .add("cells_visited", p.cells_visited)
-                         .add("per_scan_updates", p.per_scan_updates)
-                         .add("per_beam_updates", p.per_beam_updates)
-                         .add("floor_seconds", p.floor_seconds)
-                         .add("per_scan_seconds", p.per_scan_seconds)
-                         .add("per_beam_seconds", p.per_beam_seconds)
-                         .str()
-                  << std::endl;
+int scaling(const ScalingOptions& o) {
+    for (const ScalingPoint& p : run_scaling(parse_axis(o.axis), o.values, o.spec, o.repetitions)) {
+        print_json_line(JsonLine{
+            {"axis", o.axis},
+            {"value", p.value},
+            {"rays", p.rays},
+            {"cells_visited", p.cells_visited},
+            {"per_scan_updates", p.per_scan_updates},
+            {"per_beam_updates", p.per_beam_updates},
+            {"floor_seconds", p.floor_seconds},
+            {"per_scan_seconds", p.per_scan_seconds},
+            {"per_beam_seconds", p.per_beam_seconds},
+        });
     }
     return 0;
 }
@@ -135,17 +137,46 @@ int scaling(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    try {
-        const std::string command = argc > 1 ? argv[1] : "";
-        const Options o = parse_options(argc, argv, 2);
-        if (command == "machine") return machine();
-        if (command == "mapping") return mapping(o);
-        if (command == "dump-scans") return dump_scans(o);
-        if (command == "scaling") return scaling(o);
-        std::cerr << "usage: gridnav_bench machine | mapping | dump-scans | scaling (see bench_main.cpp)\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "gridnav_bench: " << e.what() << "\n";
-        return 2;
-    }
+    CLI::App app{"The mapping benchmarks of `make bench`: gridnav beside OctoMap and the traversal floor.",
+                 "gridnav_bench"};
+    bench_cli::configure(app);
+
+    CLI::App* machine_command = app.add_subcommand("machine", "the compiler and the canonical grid's memory");
+
+    MappingOptions mapping_options;
+    CLI::App* mapping_command = app.add_subcommand("mapping", "insert a workload's scans in one way, timed");
+    mapping_command->add_option("--variant", mapping_options.variant, "setup, floor, per_scan, per_beam, "
+                                "octomap_cloud or octomap_ray")
+        ->required()
+        ->check(bench_cli::accepted_by(parse_variant, "VARIANT"));
+    add_workload_options(*mapping_command, mapping_options.spec);
+    mapping_command->add_flag("--count", mapping_options.count_octomap_updates,
+                              "count OctoMap's cell updates after the timed loop (untimed)");
+
+    DumpScansOptions dump_options;
+    CLI::App* dump_command = app.add_subcommand("dump-scans", "write a workload's scans for python_batch.py");
+    dump_command->add_option("--out", dump_options.out_dir, "directory for origins.f64, angles.f64, ranges.f64")
+        ->required()
+        ->check(CLI::ExistingDirectory);
+    add_workload_options(*dump_command, dump_options.spec);
+
+    ScalingOptions scaling_options;
+    scaling_options.spec.scans = 200;  // a sweep runs many points, each of them repeated
+    CLI::App* scaling_command = app.add_subcommand("scaling", "floor, per-scan and per-beam time along one axis");
+    scaling_command->add_option("--axis", scaling_options.axis, "the parameter varied: beams, range or map")
+        ->required()
+        ->check(bench_cli::accepted_by(parse_axis, "AXIS"));
+    bench_cli::add_positive_list(*scaling_command, "--values", scaling_options.values,
+                                 "the axis's values, comma-separated");
+    add_workload_options(*scaling_command, scaling_options.spec);
+    scaling_command->add_option("--repetitions", scaling_options.repetitions, "interleaved repetitions (medians)")
+        ->check(bench_cli::kPositive);
+
+    return bench_cli::parse_and_run(app, argc, argv, [&] {
+        if (mapping_command->parsed()) return mapping(mapping_options);
+        if (dump_command->parsed()) return dump_scans(dump_options);
+        if (scaling_command->parsed()) return scaling(scaling_options);
+        if (machine_command->parsed()) return machine();
+        throw std::logic_error("no command");  // require_subcommand(1) rules this out
+    });
 }

@@ -1,6 +1,6 @@
 #pragma once
 // What a benchmark run reports: wall time of the measured part and the process's peak RSS (written as
-// JSON lines with ../json_record.hpp).
+// JSON lines with ../json_lines.hpp).
 #include <sys/resource.h>
 
 #include <chrono>

@@ -1,5 +1,6 @@
 // gridnav_plan_bench: the planning benchmarks of `make bench` (benchmarks/planning_bench.py drives
-// it). Each command prints one JSON object per line.
+// it). Each command prints one JSON object per line; `gridnav_plan_bench COMMAND --help` lists its
+// options and their defaults.
 //
 //   gridnav_plan_bench compare  PROBLEM --planners P1,P2,... [--seeds N] [--first-limit S] [--budget S]
 //   gridnav_plan_bench optimum  PROBLEM
@@ -11,18 +12,16 @@
 // planner once per seed, the planners interleaved (their order rotating with the seed), so that
 // machine noise hits all of them alike.
 #include <cstdint>
-#include <iostream>
-#include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "../command_line.hpp"
-#include "../json_record.hpp"
+#include "../json_lines.hpp"
 #include "bench_problem.hpp"
 #include "gridnav/any_angle_optimum.hpp"
 #include "nearest_neighbors_timing.hpp"
@@ -37,138 +36,157 @@ namespace {
 // OMPL's generator is process-wide and takes its seed only before its first RNG exists.
 constexpr std::uint_fast32_t kOmplSeed = 20240611;
 
-using bench_cli::Options;
-using bench_io::JsonRecord;
-using bench_cli::option;
+using bench_io::JsonLine;
+using bench_io::print_json_line;
 
-std::vector<std::string> split(const std::string& list) {
-    std::vector<std::string> items;
-    std::stringstream s(list);
-    for (std::string item; std::getline(s, item, ',');) items.push_back(item);
-    return items;
+// PROBLEM: either the canonical problem or a MovingAI query.
+struct ProblemOptions {
+    std::string canonical;  // "canonical" when chosen
+    std::string map_path;
+    std::string scen_path;
+    int query = 0;
+    double step = 10.0;
+    double goal_radius = 2.0;
+};
+
+struct CompareOptions {
+    ProblemOptions problem;
+    std::vector<std::string> planners;
+    int seeds = 30;
+    RunLimits limits;
+};
+
+struct NearestOptions {
+    std::vector<long long> sizes;
+    long long queries = 10000;
+    long long linear_queries = 200;
+    std::uint64_t seed = 1;
+};
+
+struct ScalingOptions {
+    std::vector<long long> iterations;
+    int seeds = 3;
+};
+
+// Exactly one of --problem and --map; the rest of a MovingAI query only with --map.
+void add_problem_options(CLI::App& command, ProblemOptions& p) {
+    CLI::Option_group* choice = command.add_option_group("PROBLEM", "the canonical problem or a MovingAI query");
+    choice->add_option("--problem", p.canonical, "the canonical problem")->check(CLI::IsMember({"canonical"}));
+    CLI::Option* map = choice->add_option("--map", p.map_path, "a MovingAI .map file")->check(CLI::ExistingFile);
+    choice->require_option(1);
+    CLI::Option* scen = command.add_option("--scen", p.scen_path, "the map's .scen file")
+                            ->check(CLI::ExistingFile)
+                            ->needs(map);
+    CLI::Option* query = command.add_option("--query", p.query, "the query: line K of the .scen file's queries")
+                             ->check(bench_cli::kNonNegative)
+                             ->needs(map);
+    map->needs(scen)->needs(query);
+    command.add_option("--step", p.step, "steer distance of every planner, cells")
+        ->check(bench_cli::kPositive)
+        ->needs(map);
+    command.add_option("--goal-radius", p.goal_radius, "goal radius of every planner, cells")
+        ->check(bench_cli::kPositive)
+        ->needs(map);
 }
 
-std::vector<long long> numbers(const std::string& list) {
-    std::vector<long long> v;
-    for (const std::string& item : split(list)) v.push_back(std::stoll(item));
-    return v;
-}
-
-BenchProblem problem_from(const Options& o) {
-    if (o.count("problem")) {
-        if (o.at("problem") != "canonical") throw std::invalid_argument("--problem must be canonical");
-        return canonical_problem();
-    }
-    return movingai_problem(option(o, "map", ""), option(o, "scen", ""), std::stoi(option(o, "query", "")),
-                            std::stod(option(o, "step", "10")), std::stod(option(o, "goal-radius", "2")));
+BenchProblem problem_from(const ProblemOptions& o) {
+    if (!o.canonical.empty()) return canonical_problem();
+    return movingai_problem(o.map_path, o.scen_path, o.query, o.step, o.goal_radius);
 }
 
 void print_problem(const BenchProblem& p) {
     const GridGeometry& g = p.grid.geometry();
     const double cells = static_cast<double>(g.cell_count());
-    std::cout << JsonRecord()
-                     .add("kind", "problem")
-                     .add("problem", p.name)
-                     .add("width", g.width())
-                     .add("height", g.height())
-                     .add("free_fraction", 1.0 - static_cast<double>(p.grid.occupied_count()) / cells)
-                     .add("start_x", p.start.x())
-                     .add("start_y", p.start.y())
-                     .add("goal_x", p.goal.x())
-                     .add("goal_y", p.goal.y())
-                     .add("step", p.step)
-                     .add("goal_radius", p.goal_radius)
-                     .add("octile_length", p.octile_length)
-                     .str()
-              << "\n";
+    print_json_line(JsonLine{
+        {"kind", "problem"},
+        {"problem", p.name},
+        {"width", g.width()},
+        {"height", g.height()},
+        {"free_fraction", 1.0 - static_cast<double>(p.grid.occupied_count()) / cells},
+        {"start_x", p.start.x()},
+        {"start_y", p.start.y()},
+        {"goal_x", p.goal.x()},
+        {"goal_y", p.goal.y()},
+        {"step", p.step},
+        {"goal_radius", p.goal_radius},
+        {"octile_length", p.octile_length},
+    });
 }
 
-int compare(const Options& o) {
-    const BenchProblem p = problem_from(o);
+int compare(const CompareOptions& o) {
+    const BenchProblem p = problem_from(o.problem);
     std::vector<BenchPlanner> planners;
-    for (const std::string& name : split(option(o, "planners", ""))) planners.push_back(bench_planner_from_name(name));
-    const int seeds = std::stoi(option(o, "seeds", "30"));
-    RunLimits limits;
-    limits.first_solution_limit_s = std::stod(option(o, "first-limit", "1"));
-    limits.anytime_budget_s = std::stod(option(o, "budget", "1"));
+    for (const std::string& name : o.planners) planners.push_back(bench_planner_from_name(name));
     print_problem(p);
     const PlannerRunner runner(p);
-    for (int seed = 1; seed <= seeds; ++seed) {
+    for (int seed = 1; seed <= o.seeds; ++seed) {
         for (std::size_t k = 0; k < planners.size(); ++k) {
             const BenchPlanner planner = planners[(k + static_cast<std::size_t>(seed)) % planners.size()];
-            const PlannerRun r = runner.run(planner, static_cast<std::uint64_t>(seed), limits);
-            std::cout << JsonRecord()
-                             .add("kind", "run")
-                             .add("problem", p.name)
-                             .add("planner", bench_planner_name(planner))
-                             .add("seed", seed)
-                             .add("solved", r.solved)
-                             .add("path_valid", r.path_valid)
-                             .add("time_to_first_solution_s", r.time_to_first_solution_s)
-                             .add("first_length", r.first_length)
-                             .add("final_length", r.final_length)
-                             .add("iterations", r.iterations)
-                             .add("vertices", r.vertices)
-                             .add("elapsed_s", r.elapsed_s)
-                             .add("improvements", r.improvements)
-                             .str()
-                      << std::endl;
+            const PlannerRun r = runner.run(planner, static_cast<std::uint64_t>(seed), o.limits);
+            print_json_line(JsonLine{
+                {"kind", "run"},
+                {"problem", p.name},
+                {"planner", bench_planner_name(planner)},
+                {"seed", seed},
+                {"solved", r.solved},
+                {"path_valid", r.path_valid},
+                {"time_to_first_solution_s", r.time_to_first_solution_s},
+                {"first_length", r.first_length},
+                {"final_length", r.final_length},
+                {"iterations", r.iterations},
+                {"vertices", r.vertices},
+                {"elapsed_s", r.elapsed_s},
+                {"improvements", r.improvements},
+            });
         }
     }
     return 0;
 }
 
-int optimum(const Options& o) {
+int optimum(const ProblemOptions& o) {
     const BenchProblem p = problem_from(o);
     const AnyAngleOptimum a = any_angle_optimum(p.grid, p.start, p.goal);
     std::vector<std::pair<double, double>> path;
     for (Eigen::Index i = 0; i < a.path.rows(); ++i) path.emplace_back(a.path(i, 0), a.path(i, 1));
-    std::cout << JsonRecord()
-                     .add("kind", "optimum")
-                     .add("problem", p.name)
-                     .add("length", a.length)
-                     .add("octile_length", p.octile_length)
-                     .add("corners", static_cast<long long>(a.corners))
-                     .add("segment_checks", a.segment_checks)
-                     .add("path", path)
-                     .str()
-              << "\n";
+    print_json_line(JsonLine{
+        {"kind", "optimum"},
+        {"problem", p.name},
+        {"length", a.length},
+        {"octile_length", p.octile_length},
+        {"corners", static_cast<long long>(a.corners)},
+        {"segment_checks", a.segment_checks},
+        {"path", path},
+    });
     return 0;
 }
 
-int nearest(const Options& o) {
-    const std::vector<NearestTiming> timings =
-        time_nearest_neighbors(numbers(option(o, "sizes", "")), std::stoll(option(o, "queries", "10000")),
-                               std::stoll(option(o, "linear-queries", "200")), std::stoull(option(o, "seed", "1")));
-    for (const NearestTiming& t : timings) {
-        std::cout << JsonRecord()
-                         .add("kind", "nearest")
-                         .add("structure", t.structure)
-                         .add("size", t.size)
-                         .add("insert_s", t.insert_s)
-                         .add("nearest_s", t.nearest_s)
-                         .add("near_s", t.near_s)
-                         .add("near_radius", t.near_radius)
-                         .add("queries", t.queries)
-                         .add("exact_fraction", t.exact_fraction)
-                         .str()
-                  << "\n";
+int nearest(const NearestOptions& o) {
+    for (const NearestTiming& t : time_nearest_neighbors(o.sizes, o.queries, o.linear_queries, o.seed)) {
+        print_json_line(JsonLine{
+            {"kind", "nearest"},
+            {"structure", t.structure},
+            {"size", t.size},
+            {"insert_s", t.insert_s},
+            {"nearest_s", t.nearest_s},
+            {"near_s", t.near_s},
+            {"near_radius", t.near_radius},
+            {"queries", t.queries},
+            {"exact_fraction", t.exact_fraction},
+        });
     }
     return 0;
 }
 
-int scaling(const Options& o) {
-    for (const ScalingPoint& s : time_planner_scaling(numbers(option(o, "iterations", "")),
-                                                      std::stoi(option(o, "seeds", "3")))) {
-        std::cout << JsonRecord()
-                         .add("kind", "scaling")
-                         .add("planner", planner_type_name(s.planner))
-                         .add("iterations", s.iterations)
-                         .add("seed", static_cast<long long>(s.seed))
-                         .add("elapsed_s", s.elapsed_s)
-                         .add("vertices", s.vertices)
-                         .str()
-                  << "\n";
+int scaling(const ScalingOptions& o) {
+    for (const ScalingPoint& s : time_planner_scaling(o.iterations, o.seeds)) {
+        print_json_line(JsonLine{
+            {"kind", "scaling"},
+            {"planner", planner_type_name(s.planner)},
+            {"iterations", s.iterations},
+            {"seed", static_cast<long long>(s.seed)},
+            {"elapsed_s", s.elapsed_s},
+            {"vertices", s.vertices},
+        });
     }
     return 0;
 }
@@ -178,17 +196,52 @@ int scaling(const Options& o) {
 int main(int argc, char** argv) {
     ompl::RNG::setSeed(kOmplSeed);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // planners INFORM about every solve
-    try {
-        const std::string command = argc > 1 ? argv[1] : "";
-        const Options o = bench_cli::parse_options(argc, argv, 2);
-        if (command == "compare") return compare(o);
-        if (command == "optimum") return optimum(o);
-        if (command == "nearest") return nearest(o);
-        if (command == "scaling") return scaling(o);
-        std::cerr << "usage: gridnav_plan_bench compare|optimum|nearest|scaling [--option value ...]\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << "gridnav_plan_bench: " << e.what() << "\n";
-        return 1;
-    }
+    CLI::App app{"The planning benchmarks of `make bench`: gridnav's planners beside OMPL's.", "gridnav_plan_bench"};
+    bench_cli::configure(app);
+
+    CompareOptions compare_options;
+    CLI::App* compare_command = app.add_subcommand("compare", "every planner once per seed, interleaved");
+    add_problem_options(*compare_command, compare_options.problem);
+    compare_command->add_option("--planners", compare_options.planners, "comma-separated: gridnav-rrt, "
+                                "gridnav-rrt-star, ompl-rrt, ompl-rrtconnect, ompl-rrtstar, ompl-informed-rrtstar")
+        ->required()
+        ->delimiter(',')
+        ->check(bench_cli::accepted_by(bench_planner_from_name, "PLANNER"));
+    compare_command->add_option("--seeds", compare_options.seeds, "seeds 1..N")->check(bench_cli::kPositive);
+    compare_command->add_option("--first-limit", compare_options.limits.first_solution_limit_s,
+                                "seconds before a planner that stops at its first solution fails")
+        ->check(bench_cli::kPositive);
+    compare_command->add_option("--budget", compare_options.limits.anytime_budget_s,
+                                "seconds the RRT* family runs")
+        ->check(bench_cli::kPositive);
+
+    ProblemOptions optimum_options;
+    CLI::App* optimum_command = app.add_subcommand("optimum", "the problem's any-angle optimum");
+    add_problem_options(*optimum_command, optimum_options);
+
+    NearestOptions nearest_options;
+    CLI::App* nearest_command = app.add_subcommand("nearest", "OMPL's nearest-neighbour structures, timed");
+    bench_cli::add_positive_list(*nearest_command, "--sizes", nearest_options.sizes,
+                                 "points in the structure, comma-separated");
+    nearest_command->add_option("--queries", nearest_options.queries, "nearest and radius queries each")
+        ->check(bench_cli::kPositive);
+    nearest_command->add_option("--linear-queries", nearest_options.linear_queries,
+                                "queries of the linear scan, whose queries cost O(size)")
+        ->check(bench_cli::kPositive);
+    nearest_command->add_option("--seed", nearest_options.seed, "seed of the points")->check(bench_cli::kNonNegative);
+
+    ScalingOptions scaling_options;
+    CLI::App* scaling_command = app.add_subcommand("scaling", "gridnav's RRT and RRT* for fixed iterations, timed");
+    bench_cli::add_positive_list(*scaling_command, "--iterations", scaling_options.iterations,
+                                 "iteration counts, comma-separated");
+    scaling_command->add_option("--seeds", scaling_options.seeds, "seeds per iteration count")
+        ->check(bench_cli::kPositive);
+
+    return bench_cli::parse_and_run(app, argc, argv, [&] {
+        if (compare_command->parsed()) return compare(compare_options);
+        if (optimum_command->parsed()) return optimum(optimum_options);
+        if (nearest_command->parsed()) return nearest(nearest_options);
+        if (scaling_command->parsed()) return scaling(scaling_options);
+        throw std::logic_error("no command");  // require_subcommand(1) rules this out
+    });
 }
