@@ -1,10 +1,13 @@
-// Bindings of the planner (RRT / RRT*), the edge check and the distance transform.
+// Bindings of the planner (RRT / RRT*), the edge check and the distance transform. The planner's
+// options have no defaults here and no checks of their own: the Python package owns the defaults, the
+// core's validate() the checks.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "array_checks.hpp"
 #include "bindings.hpp"
@@ -17,16 +20,18 @@ namespace gridnav::bindings {
 namespace {
 
 constexpr const char* kOptionsDoc =
-    "planner: 'rrt' or 'rrt-star'. nearest: OMPL's nearest-neighbour structure, 'gnat' (exact, default),\n"
-    "'sqrt-approx' (approximate) or 'linear' (exact brute force). step: maximum edge length (world units).\n"
-    "goal_bias: probability that a sample is the goal point. goal_radius: a vertex this close to the goal\n"
-    "connects to it; the path ends exactly at the goal point. max_iterations, time_limit (seconds): the\n"
-    "budgets; the first one reached ends the run. keep_running: keep sampling after the first solution to\n"
-    "shorten it (default: False for 'rrt', True for 'rrt-star'). gamma: RRT* radius constant (None: 1.1 x\n"
-    "Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu). robot_radius: obstacles are\n"
-    "inflated by it first. seed: the generator's seed (an integer in [0, 2^64)); the same seed gives the\n"
-    "same tree and path bit for bit when the iteration budget ends the run.\n"
-    "Raises ValueError naming the option for a bad value.";
+    "Every option is a required keyword argument.\n"
+    "planner: 'rrt' or 'rrt-star' (PLANNERS). nearest: OMPL's nearest-neighbour structure, 'gnat' (exact),\n"
+    "'sqrt-approx' (approximate) or 'linear' (exact brute force) (NEAREST_NEIGHBORS). step: maximum edge\n"
+    "length (world units, > 0). goal_bias: probability in [0, 1] that a sample is the goal point.\n"
+    "goal_radius: a vertex this close to the goal (world units, >= 0) connects to it; the path ends exactly\n"
+    "at the goal point. max_iterations (>= 1), time_limit (seconds, > 0, inf allowed): the budgets; the\n"
+    "first one reached ends the run. keep_running: keep sampling after the first solution to shorten it;\n"
+    "None: False for 'rrt', True for 'rrt-star'. gamma: RRT* radius constant (> 0); None: 1.1 x Karaman &\n"
+    "Frazzoli's bound sqrt(6 mu / pi) from the free area mu. robot_radius: obstacles are inflated by it\n"
+    "first (world units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the same seed gives\n"
+    "the same tree and path bit for bit when the iteration budget ends the run.\n"
+    "Raises ValueError naming the option for a bad value, TypeError for a missing option.";
 
 std::uint64_t parse_seed(py::handle h) {
     PyObject* index = PyNumber_Index(h.ptr());
@@ -43,23 +48,25 @@ std::uint64_t parse_seed(py::handle h) {
     return static_cast<std::uint64_t>(v);
 }
 
+// The core's validate() checks the values; only the conversions of names and of None happen here.
 PlannerOptions make_options(const std::string& planner, const std::string& nearest, double step, double goal_bias,
                             double goal_radius, long long max_iterations, double time_limit,
                             std::optional<bool> keep_running, std::optional<double> gamma, double robot_radius,
                             py::handle seed) {
     PlannerOptions o;
-    o.planner = planner_type_from_name(planner);
-    o.nearest = nearest_neighbors_from_name(nearest);
+    try {
+        o.planner = planner_type_from_name(planner);
+        o.nearest = nearest_neighbors_from_name(nearest);
+    } catch (const std::invalid_argument& e) {
+        throw py::value_error(std::string("RrtPlanner: ") + e.what());
+    }
     o.step = step;
     o.goal_bias = goal_bias;
     o.goal_radius = goal_radius;
     o.max_iterations = max_iterations;
     o.time_limit_s = time_limit;
-    o.keep_running = keep_running.value_or(o.planner == PlannerType::RrtStar);
-    if (gamma.has_value() && !(*gamma > 0.0)) {
-        throw py::value_error("RrtPlanner: gamma must be > 0 or None, got " + std::to_string(*gamma));
-    }
-    o.gamma = gamma.value_or(0.0);
+    o.keep_running = keep_running.value_or(default_keep_running(o.planner));
+    o.gamma = gamma;
     o.robot_radius = robot_radius;
     o.seed = parse_seed(seed);
     validate(o);
@@ -94,6 +101,11 @@ py::array_t<T> vector_array(const std::vector<T>& v) {
     return out;
 }
 
+// Python's repr of a float: 617.49, nan, inf.
+std::string float_repr(double v) { return py::repr(py::float_(v)); }
+
+py::tuple names_tuple(const std::vector<std::string>& names) { return py::cast(names).cast<py::tuple>(); }
+
 template <class Matrix>
 py::array_t<typename Matrix::Scalar> matrix_array(const Matrix& m) {
     py::array_t<typename Matrix::Scalar> out({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())});
@@ -104,13 +116,16 @@ py::array_t<typename Matrix::Scalar> matrix_array(const Matrix& m) {
 }  // namespace
 
 void bind_planning(py::module_& m) {
-    static const std::string plan_doc =
-        std::string("Plan once: RrtPlanner(grid, ...).plan(start, goal) -> PlannerResult.\n") + kOptionsDoc;
+    // The canonical names from the core's tables, for the Python package's option schema.
+    m.attr("PLANNERS") = names_tuple(planner_type_names());
+    m.attr("NEAREST_NEIGHBORS") = names_tuple(nearest_neighbors_names());
+
     py::class_<PlannerResult>(m, "PlannerResult",
                               "What one planning call found. Arrays are fresh copies on every access.")
         .def_property_readonly("status", [](const PlannerResult& r) { return status_name(r.status); },
                                "'solved' or 'no_path' (the budget ran out first).")
-        .def_property_readonly("solved", [](const PlannerResult& r) { return r.status == PlannerStatus::Solved; })
+        .def_property_readonly("solved", [](const PlannerResult& r) { return r.status == PlannerStatus::Solved; },
+                               "True when status is 'solved'.")
         .def_property_readonly("stop_reason", [](const PlannerResult& r) { return stop_reason_name(r.stop_reason); },
                                "'first_solution', 'iteration_budget' or 'time_limit'.")
         .def_property_readonly("path", [](const PlannerResult& r) { return points_array(r.path); },
@@ -124,7 +139,8 @@ void bind_planning(py::module_& m) {
                                "int64 (N,): each vertex's parent index, -1 for the root.")
         .def_property_readonly("costs", [](const PlannerResult& r) { return vector_array(r.costs); },
                                "float64 (N,): length of the tree path from the start to each vertex.")
-        .def_property_readonly("tree_size", [](const PlannerResult& r) { return r.nodes.rows(); })
+        .def_property_readonly("tree_size", [](const PlannerResult& r) { return r.nodes.rows(); },
+                               "N: the number of the tree's vertices.")
         .def_readonly("iterations", &PlannerResult::iterations, "Samples drawn.")
         .def_readonly("first_solution_iteration", &PlannerResult::first_solution_iteration,
                       "Samples drawn when the first solution appeared; -1 without one.")
@@ -149,7 +165,7 @@ void bind_planning(py::module_& m) {
         .def_readonly("gamma", &PlannerResult::gamma, "The RRT* radius constant used; nan for RRT.")
         .def("__repr__", [](const PlannerResult& r) {
             return std::string("PlannerResult(status='") + status_name(r.status) + "', path_length=" +
-                   std::to_string(r.path_length) + ", tree_size=" + std::to_string(r.nodes.rows()) +
+                   float_repr(r.path_length) + ", tree_size=" + std::to_string(r.nodes.rows()) +
                    ", iterations=" + std::to_string(r.iterations) + ")";
         });
 
@@ -165,10 +181,10 @@ void bind_planning(py::module_& m) {
                  py::gil_scoped_release release;  // inflation and the free-cell list
                  return RrtPlanner(grid, o);
              }),
-             py::arg("grid"), py::kw_only(), py::arg("planner") = "rrt", py::arg("nearest") = "gnat",
-             py::arg("step") = 25.0, py::arg("goal_bias") = 0.05, py::arg("goal_radius") = 10.0,
-             py::arg("max_iterations") = 20000, py::arg("time_limit") = 5.0, py::arg("keep_running") = py::none(),
-             py::arg("gamma") = py::none(), py::arg("robot_radius") = 0.0, py::arg("seed") = 0, kOptionsDoc)
+             py::arg("grid"), py::kw_only(), py::arg("planner"), py::arg("nearest"), py::arg("step"),
+             py::arg("goal_bias"), py::arg("goal_radius"), py::arg("max_iterations"), py::arg("time_limit"),
+             py::arg("keep_running").none(true), py::arg("gamma").none(true), py::arg("robot_radius"),
+             py::arg("seed"), kOptionsDoc)
         .def("plan", [](const RrtPlanner& p, py::handle start, py::handle goal) { return checked_plan(p, start, goal, "RrtPlanner.plan"); },
              py::arg("start"), py::arg("goal"),
              "Plan from start to goal, each (x, y) in world units. Raises ValueError for a start or goal that\n"
@@ -179,37 +195,24 @@ void bind_planning(py::module_& m) {
         .def_property_readonly("gamma", &RrtPlanner::gamma, "The RRT* radius constant.")
         .def("near_radius", &RrtPlanner::near_radius, py::arg("n"),
              "The RRT* neighbourhood radius with n vertices: min(gamma sqrt(log n / n), step).")
-        .def_property_readonly("planner", [](const RrtPlanner& p) { return planner_type_name(p.options().planner); })
-        .def_property_readonly("nearest", [](const RrtPlanner& p) { return nearest_neighbors_name(p.options().nearest); })
-        .def_property_readonly("step", [](const RrtPlanner& p) { return p.options().step; })
-        .def_property_readonly("goal_bias", [](const RrtPlanner& p) { return p.options().goal_bias; })
-        .def_property_readonly("goal_radius", [](const RrtPlanner& p) { return p.options().goal_radius; })
-        .def_property_readonly("max_iterations", [](const RrtPlanner& p) { return p.options().max_iterations; })
-        .def_property_readonly("time_limit", [](const RrtPlanner& p) { return p.options().time_limit_s; })
-        .def_property_readonly("keep_running", [](const RrtPlanner& p) { return p.options().keep_running; })
-        .def_property_readonly("robot_radius", [](const RrtPlanner& p) { return p.options().robot_radius; })
-        .def_property_readonly("seed", [](const RrtPlanner& p) { return p.options().seed; });
-
-    m.def("plan",
-          [](const OccupancyGrid& grid, py::handle start, py::handle goal, const std::string& planner,
-             const std::string& nearest, double step, double goal_bias, double goal_radius, long long max_iterations,
-             double time_limit, std::optional<bool> keep_running, std::optional<double> gamma, double robot_radius,
-             py::handle seed) {
-              const PlannerOptions o = make_options(planner, nearest, step, goal_bias, goal_radius, max_iterations,
-                                                    time_limit, keep_running, gamma, robot_radius, seed);
-              std::optional<RrtPlanner> p;
-              {
-                  py::gil_scoped_release release;
-                  p.emplace(grid, o);
-              }
-              return checked_plan(*p, start, goal, "plan");
-          },
-          py::arg("grid"), py::arg("start"), py::arg("goal"), py::kw_only(), py::arg("planner") = "rrt",
-          py::arg("nearest") = "gnat", py::arg("step") = 25.0, py::arg("goal_bias") = 0.05,
-          py::arg("goal_radius") = 10.0, py::arg("max_iterations") = 20000, py::arg("time_limit") = 5.0,
-          py::arg("keep_running") = py::none(), py::arg("gamma") = py::none(), py::arg("robot_radius") = 0.0,
-          py::arg("seed") = 0,
-          plan_doc.c_str());
+        .def_property_readonly("planner", [](const RrtPlanner& p) { return planner_type_name(p.options().planner); },
+                               "The planner's canonical name: 'rrt' or 'rrt-star'.")
+        .def_property_readonly("nearest", [](const RrtPlanner& p) { return nearest_neighbors_name(p.options().nearest); },
+                               "The nearest-neighbour structure's canonical name.")
+        .def_property_readonly("step", [](const RrtPlanner& p) { return p.options().step; }, "Maximum edge length.")
+        .def_property_readonly("goal_bias", [](const RrtPlanner& p) { return p.options().goal_bias; },
+                               "Probability that a sample is the goal point.")
+        .def_property_readonly("goal_radius", [](const RrtPlanner& p) { return p.options().goal_radius; },
+                               "A vertex this close to the goal connects to it.")
+        .def_property_readonly("max_iterations", [](const RrtPlanner& p) { return p.options().max_iterations; },
+                               "The iteration budget: samples drawn at most.")
+        .def_property_readonly("time_limit", [](const RrtPlanner& p) { return p.options().time_limit_s; },
+                               "The wall-clock budget in seconds.")
+        .def_property_readonly("keep_running", [](const RrtPlanner& p) { return p.options().keep_running; },
+                               "Whether sampling goes on after the first solution (None resolved to the planner's choice).")
+        .def_property_readonly("robot_radius", [](const RrtPlanner& p) { return p.options().robot_radius; },
+                               "The radius the obstacles were inflated by.")
+        .def_property_readonly("seed", [](const RrtPlanner& p) { return p.options().seed; }, "The generator's seed.");
 
     m.def("segment_is_free",
           [](const OccupancyGrid& grid, py::handle start, py::handle end) {

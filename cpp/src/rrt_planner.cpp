@@ -10,6 +10,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 // OMPL 1.5.2's GNAT header uses std::cout without including <iostream>.
 #include <iostream>
@@ -33,8 +34,6 @@ std::string num(double v) {
     std::snprintf(buf, sizeof buf, "%.10g", v);
     return buf;
 }
-
-std::string point_text(const Vector2& p) { return "(" + num(p.x()) + ", " + num(p.y()) + ")"; }
 
 std::string normalised(std::string s) {
     std::replace(s.begin(), s.end(), '_', '-');
@@ -74,22 +73,13 @@ double distance(const Vector2& a, const Vector2& b) {
     return std::sqrt(dx * dx + dy * dy);
 }
 
-// Why `p` cannot be a start or goal; empty when it can.
-std::string endpoint_problem(const OccupancyGrid& grid, const Vector2& p, double robot_radius, const char* what) {
-    const GridGeometry& g = grid.geometry();
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) return std::string(what) + " must be finite, got " + point_text(p);
-    if (!g.contains_point(p.x(), p.y())) {
-        return std::string(what) + " " + point_text(p) + " lies outside the map (" + std::to_string(g.width()) +
-               " x " + std::to_string(g.height()) + " cells)";
+// endpoint_problem on the planning grid, whose occupied cells include the inflated ones.
+std::string planner_endpoint_problem(const OccupancyGrid& grid, const Vector2& p, double robot_radius, const char* what) {
+    std::string problem = endpoint_problem(grid, p, what);
+    if (!problem.empty() && robot_radius > 0.0 && grid.geometry().contains_point(p.x(), p.y())) {
+        problem += " or within robot_radius " + num(robot_radius) + " of one";
     }
-    if (grid.occupied_unchecked(g.world_to_cell(p.x(), p.y()))) {
-        if (robot_radius > 0.0) {
-            return std::string(what) + " " + point_text(p) + " lies on an occupied cell or within robot_radius " +
-                   num(robot_radius) + " of one";
-        }
-        return std::string(what) + " " + point_text(p) + " lies on an occupied cell";
-    }
-    return {};
+    return problem;
 }
 
 // The tree of one plan() call: vertices, parents, costs, children and OMPL's nearest-neighbour
@@ -206,30 +196,72 @@ private:
 
 }  // namespace
 
-PlannerType planner_type_from_name(const std::string& name) {
+namespace {
+
+// One table per enum serves parsing, naming and the error message: the canonical name first, then
+// the aliases the parser also accepts (in normalised() form); unused slots are null.
+template <class Enum>
+struct NameEntry {
+    Enum value;
+    const char* names[3];
+};
+
+constexpr NameEntry<PlannerType> kPlannerNames[] = {
+    {PlannerType::Rrt, {"rrt"}},
+    {PlannerType::RrtStar, {"rrt-star", "rrt*", "rrtstar"}},
+};
+
+constexpr NameEntry<NearestNeighborsType> kNearestNames[] = {
+    {NearestNeighborsType::Gnat, {"gnat"}},
+    {NearestNeighborsType::SqrtApprox, {"sqrt-approx", "sqrtapprox"}},
+    {NearestNeighborsType::Linear, {"linear"}},
+};
+
+template <class Enum, std::size_t N>
+Enum value_from_name(const NameEntry<Enum> (&table)[N], const std::string& name, const char* option) {
     const std::string s = normalised(name);
-    if (s == "rrt") return PlannerType::Rrt;
-    if (s == "rrt-star" || s == "rrt*" || s == "rrtstar") return PlannerType::RrtStar;
-    throw std::invalid_argument("planner must be 'rrt' or 'rrt-star', got '" + name + "'");
+    for (const NameEntry<Enum>& entry : table) {
+        for (const char* alias : entry.names) {
+            if (alias != nullptr && s == alias) return entry.value;
+        }
+    }
+    std::string expected;
+    for (std::size_t i = 0; i < N; ++i) {
+        expected += std::string(i == 0 ? "'" : i + 1 == N ? " or '" : ", '") + table[i].names[0] + "'";
+    }
+    throw std::invalid_argument(std::string(option) + " must be " + expected + ", got '" + name + "'");
 }
+
+template <class Enum, std::size_t N>
+const char* name_of(const NameEntry<Enum> (&table)[N], Enum value) {
+    for (const NameEntry<Enum>& entry : table) {
+        if (entry.value == value) return entry.names[0];
+    }
+    throw std::invalid_argument("not a valid enumerator");  // only a value cast from a bad integer
+}
+
+template <class Enum, std::size_t N>
+std::vector<std::string> canonical_names(const NameEntry<Enum> (&table)[N]) {
+    std::vector<std::string> names;
+    for (const NameEntry<Enum>& entry : table) names.emplace_back(entry.names[0]);
+    return names;
+}
+
+}  // namespace
+
+PlannerType planner_type_from_name(const std::string& name) { return value_from_name(kPlannerNames, name, "planner"); }
 
 NearestNeighborsType nearest_neighbors_from_name(const std::string& name) {
-    const std::string s = normalised(name);
-    if (s == "gnat") return NearestNeighborsType::Gnat;
-    if (s == "sqrt-approx" || s == "sqrtapprox") return NearestNeighborsType::SqrtApprox;
-    if (s == "linear") return NearestNeighborsType::Linear;
-    throw std::invalid_argument("nearest must be 'gnat', 'sqrt-approx' or 'linear', got '" + name + "'");
+    return value_from_name(kNearestNames, name, "nearest");
 }
 
-const char* planner_type_name(PlannerType type) { return type == PlannerType::Rrt ? "rrt" : "rrt-star"; }
+const char* planner_type_name(PlannerType type) { return name_of(kPlannerNames, type); }
 
-const char* nearest_neighbors_name(NearestNeighborsType type) {
-    switch (type) {
-        case NearestNeighborsType::Gnat: return "gnat";
-        case NearestNeighborsType::SqrtApprox: return "sqrt-approx";
-        default: return "linear";
-    }
-}
+const char* nearest_neighbors_name(NearestNeighborsType type) { return name_of(kNearestNames, type); }
+
+std::vector<std::string> planner_type_names() { return canonical_names(kPlannerNames); }
+
+std::vector<std::string> nearest_neighbors_names() { return canonical_names(kNearestNames); }
 
 const char* status_name(PlannerStatus status) {
     switch (status) {
@@ -249,17 +281,29 @@ const char* stop_reason_name(StopReason reason) {
     }
 }
 
+bool default_keep_running(PlannerType type) { return type == PlannerType::RrtStar; }
+
 void validate(const PlannerOptions& o) {
+    // Options are named as Python spells them: the bindings pass every message through unchanged.
     auto fail = [](const std::string& what, double v) {
         throw std::invalid_argument("RrtPlanner: " + what + ", got " + num(v));
     };
-    if (!std::isfinite(o.step) || o.step <= 0.0) fail("step must be finite and > 0", o.step);
+    auto finite = [&fail](const char* option, double v) {
+        if (!std::isfinite(v)) fail(std::string(option) + " must be finite", v);
+    };
+    finite("step", o.step);
+    if (o.step <= 0.0) fail("step must be > 0", o.step);
     if (!(o.goal_bias >= 0.0 && o.goal_bias <= 1.0)) fail("goal_bias must lie in [0, 1]", o.goal_bias);
-    if (!std::isfinite(o.goal_radius) || o.goal_radius < 0.0) fail("goal_radius must be finite and >= 0", o.goal_radius);
+    finite("goal_radius", o.goal_radius);
+    if (o.goal_radius < 0.0) fail("goal_radius must be >= 0", o.goal_radius);
     if (o.max_iterations < 1) fail("max_iterations must be >= 1", static_cast<double>(o.max_iterations));
-    if (std::isnan(o.time_limit_s) || o.time_limit_s <= 0.0) fail("time_limit_s must be > 0", o.time_limit_s);
-    if (!std::isfinite(o.gamma) || o.gamma < 0.0) fail("gamma must be finite and >= 0 (0 = default)", o.gamma);
-    if (!std::isfinite(o.robot_radius) || o.robot_radius < 0.0) fail("robot_radius must be finite and >= 0", o.robot_radius);
+    if (std::isnan(o.time_limit_s) || o.time_limit_s <= 0.0) fail("time_limit must be > 0 (seconds)", o.time_limit_s);
+    if (o.gamma.has_value()) {
+        finite("gamma", *o.gamma);
+        if (*o.gamma <= 0.0) fail("gamma must be > 0 when given", *o.gamma);
+    }
+    finite("robot_radius", o.robot_radius);
+    if (o.robot_radius < 0.0) fail("robot_radius must be >= 0", o.robot_radius);
 }
 
 double default_rrt_star_gamma(double free_area) {
@@ -279,8 +323,8 @@ RrtPlanner::RrtPlanner(const OccupancyGrid& grid, const PlannerOptions& options)
     for (long long i = 0; i < n; ++i) {
         if (!cells[i]) free_cells_.push_back(i);
     }
-    if (options_.gamma > 0.0) {
-        gamma_ = options_.gamma;
+    if (options_.gamma.has_value()) {
+        gamma_ = *options_.gamma;
     } else {
         gamma_ = free_cells_.empty() ? 0.0 : default_rrt_star_gamma(free_area());
     }
@@ -307,13 +351,13 @@ PlannerResult RrtPlanner::plan(const Vector2& start, const Vector2& goal) const 
     r.path.resize(0, 2);
     r.nodes.resize(0, 2);
 
-    r.message = endpoint_problem(grid_, start, o.robot_radius, "start");
+    r.message = planner_endpoint_problem(grid_, start, o.robot_radius, "start");
     if (!r.message.empty()) {
         r.status = PlannerStatus::InvalidStart;
         r.elapsed_s = seconds();
         return r;
     }
-    r.message = endpoint_problem(grid_, goal, o.robot_radius, "goal");
+    r.message = planner_endpoint_problem(grid_, goal, o.robot_radius, "goal");
     if (!r.message.empty()) {
         r.status = PlannerStatus::InvalidGoal;
         r.elapsed_s = seconds();

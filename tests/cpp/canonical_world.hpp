@@ -1,7 +1,7 @@
 #pragma once
-// The canonical scenario's geometry, shared by the C++ tests (see CONVENTIONS.md): 1000 x 1000 cells of
-// size 1 whose centres are the assignment's integer indices, and the square obstacle 250..500; and the
-// data files the project ships.
+// The canonical scenario's geometry, shared by the C++ tests (see docs/conventions.md): 1000 x 1000
+// cells of size 1 whose centres are the assignment's integer indices, and the square obstacle
+// 250..500; and the data files the project ships.
 #include <filesystem>
 #include <string>
 

@@ -6,6 +6,8 @@
 #include <limits>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "canonical_world.hpp"
 #include "gridnav/rrt_planner.hpp"
@@ -225,9 +227,71 @@ TEST_CASE("invalid starts and goals are statuses, bad options throw") {
     bad([](PlannerOptions& b) { b.time_limit_s = 0.0; });
     bad([](PlannerOptions& b) { b.robot_radius = -2.0; });
     bad([](PlannerOptions& b) { b.gamma = -1.0; });
+    bad([](PlannerOptions& b) { b.gamma = 0.0; });  // unset, not 0, asks for the default
     CHECK_THROWS_AS(planner_type_from_name("prm"), std::invalid_argument);
     CHECK(planner_type_from_name("RRT_star") == PlannerType::RrtStar);
     CHECK(nearest_neighbors_from_name("sqrt_approx") == NearestNeighborsType::SqrtApprox);
+}
+
+TEST_CASE("validate names the option as Python spells it and the value as %g does") {
+    const OccupancyGrid world = test::canonical_world();
+    auto message = [&](auto change) {
+        PlannerOptions o = options(PlannerType::Rrt, 1);
+        change(o);
+        try {
+            validate(o);
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string("valid");
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    CHECK(message([](PlannerOptions&) {}) == "valid");
+    CHECK(message([](PlannerOptions& o) { o.step = -1.0; }) == "RrtPlanner: step must be > 0, got -1");
+    CHECK(message([&](PlannerOptions& o) { o.step = inf; }) == "RrtPlanner: step must be finite, got inf");
+    CHECK(message([](PlannerOptions& o) { o.goal_bias = 1.5; }) == "RrtPlanner: goal_bias must lie in [0, 1], got 1.5");
+    CHECK(message([](PlannerOptions& o) { o.goal_radius = -0.25; }) == "RrtPlanner: goal_radius must be >= 0, got -0.25");
+    CHECK(message([](PlannerOptions& o) { o.max_iterations = 0; }) == "RrtPlanner: max_iterations must be >= 1, got 0");
+    CHECK(message([](PlannerOptions& o) { o.time_limit_s = 0.0; }) == "RrtPlanner: time_limit must be > 0 (seconds), got 0");
+    CHECK(message([&](PlannerOptions& o) { o.time_limit_s = inf; }) == "valid");
+    CHECK(message([](PlannerOptions& o) { o.gamma = 0.0; }) == "RrtPlanner: gamma must be > 0 when given, got 0");
+    CHECK(message([&](PlannerOptions& o) { o.gamma = inf; }) == "RrtPlanner: gamma must be finite, got inf");
+    CHECK(message([](PlannerOptions& o) { o.gamma = 1000.0; }) == "valid");
+    CHECK(message([](PlannerOptions& o) { o.robot_radius = -2.0; }) == "RrtPlanner: robot_radius must be >= 0, got -2");
+    // An explicit gamma is used as given; unset is the free-area default.
+    PlannerOptions o = options(PlannerType::RrtStar, 1);
+    o.gamma = 123.5;
+    CHECK(RrtPlanner(world, o).gamma() == 123.5);
+}
+
+TEST_CASE("one name table per option: parsing, naming and the list of canonical names agree") {
+    CHECK(planner_type_names() == std::vector<std::string>{"rrt", "rrt-star"});
+    CHECK(nearest_neighbors_names() == std::vector<std::string>{"gnat", "sqrt-approx", "linear"});
+    for (const std::string& name : planner_type_names()) CHECK(planner_type_name(planner_type_from_name(name)) == name);
+    for (const std::string& name : nearest_neighbors_names()) {
+        CHECK(nearest_neighbors_name(nearest_neighbors_from_name(name)) == name);
+    }
+    CHECK(planner_type_from_name("rrt*") == PlannerType::RrtStar);
+    CHECK(nearest_neighbors_from_name("SqrtApprox") == NearestNeighborsType::SqrtApprox);
+    CHECK_THROWS_WITH_AS(planner_type_from_name("prm"), "planner must be 'rrt' or 'rrt-star', got 'prm'",
+                         std::invalid_argument);
+    CHECK_THROWS_WITH_AS(nearest_neighbors_from_name("kd"), "nearest must be 'gnat', 'sqrt-approx' or 'linear', got 'kd'",
+                         std::invalid_argument);
+    CHECK(default_keep_running(PlannerType::RrtStar));
+    CHECK_FALSE(default_keep_running(PlannerType::Rrt));
+}
+
+TEST_CASE("endpoint_problem says why a point cannot end a path, and the planner's message adds the radius") {
+    const OccupancyGrid world = test::canonical_world();
+    CHECK(endpoint_problem(world, kStart, "start").empty());
+    CHECK(endpoint_problem(world, Vector2(300, 300), "goal") == "goal (300, 300) lies on an occupied cell");
+    CHECK(endpoint_problem(world, Vector2(0.25, 5), "start") == "start (0.25, 5) lies outside the map (1000 x 1000 cells)");
+    CHECK(endpoint_problem(world, Vector2(std::nan(""), 5), "start") == "start must be finite, got (nan, 5)");
+    PlannerOptions o = options(PlannerType::Rrt, 1);
+    o.robot_radius = 5.0;
+    CHECK(plan(world, Vector2(246, 300), kGoal, o).message ==
+          "start (246, 300) lies on an occupied cell or within robot_radius 5 of one");
+    CHECK(plan(world, Vector2(-1, 300), kGoal, o).message == "start (-1, 300) lies outside the map (1000 x 1000 cells)");
 }
 
 TEST_CASE("a goal within the goal radius of the start is solved before the first sample") {

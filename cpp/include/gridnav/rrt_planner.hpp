@@ -17,6 +17,7 @@
 // budget (not the clock) ends the run.
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,12 +48,17 @@ enum class StopReason {
 
 // Names as the CLI and Python spell them: "rrt", "rrt-star"; "gnat", "sqrt-approx", "linear";
 // "solved", "no_path", "invalid_start", "invalid_goal"; "first_solution", "iteration_budget",
-// "time_limit", "invalid_input". The parsers also accept '_' for '-' (and "rrt*", "rrtstar"), and
-// throw std::invalid_argument for anything else.
+// "time_limit", "invalid_input". The parsers ignore case and also accept '_' for '-' (and "rrt*",
+// "rrtstar", "sqrtapprox"), and throw std::invalid_argument naming the option ("planner",
+// "nearest") and the canonical names for anything else.
 PlannerType planner_type_from_name(const std::string& name);
 NearestNeighborsType nearest_neighbors_from_name(const std::string& name);
 const char* planner_type_name(PlannerType type);
 const char* nearest_neighbors_name(NearestNeighborsType type);
+// Every canonical name, in the order of the enumerators: {"rrt", "rrt-star"} and
+// {"gnat", "sqrt-approx", "linear"}. The same table as the parsers and the names above.
+std::vector<std::string> planner_type_names();
+std::vector<std::string> nearest_neighbors_names();
 const char* status_name(PlannerStatus status);
 const char* stop_reason_name(StopReason reason);
 
@@ -65,12 +71,18 @@ struct PlannerOptions {
     long long max_iterations = 20000;   // samples drawn at most; >= 1
     double time_limit_s = 5.0;          // wall-clock budget in seconds; > 0 (+inf allowed)
     bool keep_running = false;          // keep sampling after the first solution, to shorten it
-    double gamma = 0.0;                 // RRT* radius constant; 0 = default_rrt_star_gamma(free area)
+    std::optional<double> gamma;        // RRT* radius constant; > 0; unset = default_rrt_star_gamma(free area)
     double robot_radius = 0.0;          // obstacles are inflated by it (inflate_obstacles); >= 0
     std::uint64_t seed = 0;             // the generator's seed
 };
 
-// Throws std::invalid_argument naming the option for anything outside the ranges above.
+// keep_running's usual choice: true for RRT*, which improves its path while it runs; false for RRT,
+// whose first solution is its answer. For front ends that let the user leave keep_running unset.
+bool default_keep_running(PlannerType type);
+
+// Throws std::invalid_argument for anything outside the ranges above, e.g. "RrtPlanner: step must be
+// > 0, got -1": the option as Python spells it (time_limit_s is "time_limit"), the value as %g does.
+// The one place the options are checked; the bindings add no checks of their own.
 void validate(const PlannerOptions& options);
 
 // The RRT* radius constant from the free area mu (world units^2): 1.1 times the bound
@@ -116,8 +128,8 @@ public:
     const OccupancyGrid& planning_grid() const { return grid_; }
     // Area of the free cells of planning_grid(), world units^2 (the measure of X_free).
     double free_area() const;
-    // The RRT* constant plan() uses: options.gamma, or default_rrt_star_gamma(free_area()) (0 when
-    // no cell is free).
+    // The RRT* constant plan() uses: options.gamma when set, else default_rrt_star_gamma(free_area())
+    // (0 when no cell is free).
     double gamma() const { return gamma_; }
     // The RRT* neighbourhood radius with n vertices in the tree: min(gamma sqrt(log n / n), step);
     // 0 for n <= 1.
