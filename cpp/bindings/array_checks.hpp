@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/grid_geometry.hpp"
 #include "gridnav/types.hpp"
 
 namespace gridnav::bindings {
@@ -19,23 +20,34 @@ using CArray = py::array_t<T, py::array::c_style | py::array::forcecast>;
 
 inline std::string where(const char* fn, const char* arg) { return std::string(fn) + ": " + arg; }
 
-// Any numeric (bool, integer or float) array-like, converted to a C-contiguous array of T. Strings,
-// objects and complex numbers are refused rather than cast.
+// Any array-like as a numpy array whose dtype kind is one of `kinds`, converted to a C-contiguous
+// array of T; `what` describes the kinds for the TypeError.
 template <class T>
-CArray<T> numeric_array(py::handle obj, const char* fn, const char* arg) {
+CArray<T> array_of_kind(py::handle obj, const char* kinds, const char* what, const char* fn, const char* arg) {
     py::array a;
     try {
         a = py::array::ensure(obj);
     } catch (const py::error_already_set&) {
         a = py::array();
     }
-    if (!a) throw py::type_error(where(fn, arg) + " must be a numeric array");
-    const char kind = a.dtype().kind();
-    if (kind != 'b' && kind != 'i' && kind != 'u' && kind != 'f') {
-        throw py::type_error(where(fn, arg) + " must be a numeric array, got dtype " +
-                             std::string(py::str(a.dtype())));
+    if (!a) throw py::type_error(where(fn, arg) + " must be " + what);
+    if (std::string(kinds).find(a.dtype().kind()) == std::string::npos) {
+        throw py::type_error(where(fn, arg) + " must be " + what + ", got dtype " + std::string(py::str(a.dtype())));
     }
     return CArray<T>::ensure(a);
+}
+
+// Any numeric (bool, integer or float) array-like, converted to a C-contiguous array of T. Strings,
+// objects and complex numbers are refused rather than cast.
+template <class T>
+CArray<T> numeric_array(py::handle obj, const char* fn, const char* arg) {
+    return array_of_kind<T>(obj, "biuf", "a numeric array", fn, arg);
+}
+
+// Integers only (indices, offsets): a float array is refused rather than truncated.
+template <class T>
+CArray<T> integer_array(py::handle obj, const char* fn, const char* arg) {
+    return array_of_kind<T>(obj, "iu", "an integer array", fn, arg);
 }
 
 // Checks the shape; -1 in `shape` accepts any length on that axis.
@@ -51,10 +63,26 @@ void check_shape(const CArray<T>& a, std::vector<py::ssize_t> shape, const char*
     }
 }
 
+// "[i, j]": the index of the flat element `flat` of a C-contiguous array.
+template <class T>
+std::string element_index(const CArray<T>& a, py::ssize_t flat) {
+    std::string out;
+    for (py::ssize_t axis = a.ndim() - 1; axis >= 0; --axis) {
+        out = std::to_string(flat % a.shape(axis)) + (out.empty() ? "" : ", ") + out;
+        flat /= a.shape(axis);
+    }
+    return "[" + out + "]";
+}
+
+// Names the first non-finite element and its value:
+// "insert_scans: origins must be finite, got origins[3, 1] = nan".
 inline void check_finite(const CArray<double>& a, const char* fn, const char* arg) {
     const double* p = a.data();
     for (py::ssize_t i = 0; i < a.size(); ++i) {
-        if (!std::isfinite(p[i])) throw py::value_error(where(fn, arg) + " must be finite");
+        if (!std::isfinite(p[i])) {
+            throw py::value_error(where(fn, arg) + " must be finite, got " + arg + element_index(a, i) + " = " +
+                                  format_number(p[i]));
+        }
     }
 }
 
@@ -62,12 +90,13 @@ inline void check_finite(const CArray<double>& a, const char* fn, const char* ar
 inline Vector2 point2(py::handle obj, const char* fn, const char* arg) {
     CArray<double> a = numeric_array<double>(obj, fn, arg);
     check_shape(a, {2}, fn, arg);
-    check_finite(a, fn, arg);
-    return Vector2(a.data()[0], a.data()[1]);
+    const Vector2 p(a.data()[0], a.data()[1]);
+    if (!p.allFinite()) throw py::value_error(where(fn, arg) + " must be finite, got " + format_point(p.x(), p.y()));
+    return p;
 }
 
 inline double finite_number(double v, const char* fn, const char* arg) {
-    if (!std::isfinite(v)) throw py::value_error(where(fn, arg) + " must be finite, got " + std::to_string(v));
+    if (!std::isfinite(v)) throw py::value_error(where(fn, arg) + " must be finite, got " + format_number(v));
     return v;
 }
 

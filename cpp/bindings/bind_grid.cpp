@@ -4,7 +4,9 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
+#include <tuple>
 
 #include "array_checks.hpp"
 #include "bindings.hpp"
@@ -30,6 +32,19 @@ py::array matrix_view(Matrix& m, py::handle owner) {
                           m.data(), owner);
 }
 
+// A new array of the grid's shape (height, width), filled by one of the grid's whole-grid
+// conversions with the GIL released.
+template <class T>
+py::array_t<T> filled_by(const LogOddsGrid& g, void (LogOddsGrid::*fill)(T*) const) {
+    py::array_t<T> out({static_cast<py::ssize_t>(g.geometry().height()), static_cast<py::ssize_t>(g.geometry().width())});
+    T* o = out.mutable_data();
+    {
+        py::gil_scoped_release release;
+        (g.*fill)(o);
+    }
+    return out;
+}
+
 UnknownPolicy parse_unknown(const std::string& s) {
     if (s == "free") return UnknownPolicy::Free;
     if (s == "occupied") return UnknownPolicy::Occupied;
@@ -46,13 +61,15 @@ void bind_grid(py::module_& m) {
              py::arg("origin") = py::make_tuple(0.0, 0.0),
              "width, height in cells; resolution in world units per cell; origin = world (x, y) of the\n"
              "corner of cell (0, 0). Raises ValueError for sizes < 1, resolution <= 0, non-finite values.")
-        .def_property_readonly("width", &GridGeometry::width)
-        .def_property_readonly("height", &GridGeometry::height)
-        .def_property_readonly("resolution", &GridGeometry::resolution)
-        .def_property_readonly("origin", [](const GridGeometry& g) { return py::make_tuple(g.origin_x(), g.origin_y()); })
+        .def_property_readonly("width", &GridGeometry::width, "Width in cells.")
+        .def_property_readonly("height", &GridGeometry::height, "Height in cells.")
+        .def_property_readonly("resolution", &GridGeometry::resolution, "World units per cell.")
+        .def_property_readonly("origin", [](const GridGeometry& g) { return py::make_tuple(g.origin_x(), g.origin_y()); },
+                               "World (x, y) of the corner of cell (0, 0) with the smallest coordinates.")
         .def_property_readonly("shape", [](const GridGeometry& g) { return py::make_tuple(g.height(), g.width()); },
                                "(height, width): the shape of the grid's arrays, indexed [iy, ix].")
-        .def("contains_point", &GridGeometry::contains_point, py::arg("x"), py::arg("y"))
+        .def("contains_point", &GridGeometry::contains_point, py::arg("x"), py::arg("y"),
+             "True when the point lies in the grid's half-open extent (False for non-finite values).")
         .def("world_to_cell",
              [](const GridGeometry& g, double x, double y) {
                  finite_number(x, "GridGeometry.world_to_cell", "x");
@@ -84,12 +101,37 @@ void bind_grid(py::module_& m) {
                  return py::make_tuple(c.x(), c.y());
              },
              py::arg("ix"), py::arg("iy"), "World (x, y) of the centre of cell (ix, iy).")
-        .def("__eq__", &GridGeometry::operator==)
-        .def("__repr__", [](const GridGeometry& g) {
-            return "GridGeometry(width=" + std::to_string(g.width()) + ", height=" + std::to_string(g.height()) +
-                   ", resolution=" + std::to_string(g.resolution()) + ", origin=(" + std::to_string(g.origin_x()) +
-                   ", " + std::to_string(g.origin_y()) + "))";
-        });
+        .def("cells_in_box",
+             [](const GridGeometry& g, double x_min, double y_min, double x_max, double y_max)
+                 -> std::optional<std::tuple<int, int, int, int>> {
+                 const CellBox c = g.cells_in_box(x_min, y_min, x_max, y_max);
+                 if (c.empty()) return std::nullopt;
+                 return std::make_tuple(c.ix0, c.iy0, c.ix1, c.iy1);
+             },
+             py::arg("x_min"), py::arg("y_min"), py::arg("x_max"), py::arg("y_max"),
+             "(ix0, iy0, ix1, iy1), inclusive: the cells whose centres lie in the closed box\n"
+             "[x_min, x_max] x [y_min, y_max] (world units), clipped to the grid; None when there is none.\n"
+             "The cells OccupancyGrid.add_rectangle occupies. Raises ValueError for non-finite bounds or\n"
+             "x_min > x_max or y_min > y_max.")
+        .def("covered_box",
+             [](const GridGeometry& g, double x_min, double y_min, double x_max, double y_max)
+                 -> std::optional<std::tuple<double, double, double, double>> {
+                 const CellBox c = g.cells_in_box(x_min, y_min, x_max, y_max, "GridGeometry.covered_box");
+                 if (c.empty()) return std::nullopt;
+                 const WorldBox b = g.covered_box(c);
+                 return std::make_tuple(b.x_min, b.y_min, b.x_max, b.y_max);
+             },
+             py::arg("x_min"), py::arg("y_min"), py::arg("x_max"), py::arg("y_max"),
+             "(x0, y0, x1, y1): the world rectangle covered by the cells of cells_in_box (their union,\n"
+             "[x0, x1) x [y0, y1)); None when there is none. Raises ValueError like cells_in_box.")
+        .def("__eq__", &GridGeometry::operator==, py::arg("other"), "Same size, resolution and origin.")
+        .def("__repr__",
+             [](const GridGeometry& g) {
+                 return "GridGeometry(width=" + std::to_string(g.width()) + ", height=" + std::to_string(g.height()) +
+                        ", resolution=" + format_number(g.resolution()) +
+                        ", origin=" + format_point(g.origin_x(), g.origin_y()) + ")";
+             },
+             "GridGeometry(width=..., height=..., resolution=..., origin=(...)).");
 
     py::class_<LogOddsGrid>(m, "LogOddsGrid",
                             "Dense 2D log-odds occupancy map (float32, row-major, indexed [iy, ix]).\n"
@@ -99,39 +141,21 @@ void bind_grid(py::module_& m) {
              py::arg("clamp_max") = LogOddsGrid::kDefaultClampMax,
              "Every cell starts at prior_log_odds; updates are clamped to [clamp_min, clamp_max].\n"
              "Raises ValueError unless clamp_min <= prior_log_odds <= clamp_max.")
-        .def_property_readonly("geometry", &LogOddsGrid::geometry)
-        .def_property_readonly("prior_log_odds", &LogOddsGrid::prior_log_odds)
-        .def_property_readonly("clamp_min", &LogOddsGrid::clamp_min)
-        .def_property_readonly("clamp_max", &LogOddsGrid::clamp_max)
-        .def("set_clamping", &LogOddsGrid::set_clamping, py::arg("clamp_min"), py::arg("clamp_max"))
+        .def_property_readonly("geometry", &LogOddsGrid::geometry, "The grid's GridGeometry.")
+        .def_property_readonly("prior_log_odds", &LogOddsGrid::prior_log_odds,
+                               "The value every cell starts at; a cell is unknown while it holds it.")
+        .def_property_readonly("clamp_min", &LogOddsGrid::clamp_min, "Lower clamping bound of every update.")
+        .def_property_readonly("clamp_max", &LogOddsGrid::clamp_max, "Upper clamping bound of every update.")
+        .def("set_clamping", &LogOddsGrid::set_clamping, py::arg("clamp_min"), py::arg("clamp_max"),
+             "New clamping bounds for later updates; existing values are kept. Raises ValueError unless\n"
+             "clamp_min <= prior_log_odds <= clamp_max.")
         .def_property_readonly("log_odds", [](py::object self) { return matrix_view(self.cast<LogOddsGrid&>().data(), self); },
                                "Writable zero-copy float32 view (height, width) of the log-odds, indexed [iy, ix];\n"
                                "it keeps the grid alive.")
-        .def("probabilities",
-             [](const LogOddsGrid& g) {
-                 py::array_t<double> out({static_cast<py::ssize_t>(g.geometry().height()),
-                                          static_cast<py::ssize_t>(g.geometry().width())});
-                 double* o = out.mutable_data();
-                 const float* in = g.data().data();
-                 const long long n = g.geometry().cell_count();
-                 {
-                     py::gil_scoped_release release;
-                     for (long long i = 0; i < n; ++i) o[i] = log_odds_to_probability(in[i]);
-                 }
-                 return out;
-             },
+        .def("probabilities", [](const LogOddsGrid& g) { return filled_by(g, &LogOddsGrid::fill_probabilities); },
              "A new float64 array (height, width) of occupancy probabilities.")
-        .def("known_mask",
-             [](const LogOddsGrid& g) {
-                 py::array_t<bool> out({static_cast<py::ssize_t>(g.geometry().height()),
-                                        static_cast<py::ssize_t>(g.geometry().width())});
-                 bool* o = out.mutable_data();
-                 const float* in = g.data().data();
-                 const float prior = g.prior_log_odds();
-                 for (long long i = 0; i < g.geometry().cell_count(); ++i) o[i] = in[i] != prior;
-                 return out;
-             },
-             "A new bool array (height, width): True where a cell differs from the prior.")
+        .def("known_mask", [](const LogOddsGrid& g) { return filled_by(g, &LogOddsGrid::fill_known_mask); },
+             "A new bool array (height, width): True where a cell is known, i.e. differs from the prior.")
         .def("get_log_odds", [](const LogOddsGrid& g, int ix, int iy) { return g.log_odds(Cell{ix, iy}); },
              py::arg("ix"), py::arg("iy"), "Raises IndexError outside the grid.")
         .def("set_log_odds", [](LogOddsGrid& g, int ix, int iy, float v) { g.set_log_odds(Cell{ix, iy}, v); },
@@ -170,21 +194,22 @@ void bind_grid(py::module_& m) {
             py::arg("grid"), py::arg("occupied_above") = 0.5, py::arg("unknown") = "occupied",
             "Threshold a mapped grid: occupied where p > occupied_above; cells still at the prior\n"
             "follow `unknown` ('free' or 'occupied').")
-        .def_property_readonly("geometry", &OccupancyGrid::geometry)
+        .def_property_readonly("geometry", &OccupancyGrid::geometry, "The grid's GridGeometry.")
         .def("add_rectangle", &OccupancyGrid::add_rectangle, py::arg("x_min"), py::arg("y_min"), py::arg("x_max"),
              py::arg("y_max"),
-             "Occupy every cell whose centre lies in the closed box (world units); returns the count.")
+             "Occupy every cell whose centre lies in the closed box (world units), the cells of\n"
+             "GridGeometry.cells_in_box; returns their count.")
         .def("occupied", [](const OccupancyGrid& g, int ix, int iy) { return g.occupied(Cell{ix, iy}); },
              py::arg("ix"), py::arg("iy"), "Raises IndexError outside the grid.")
         .def("set_occupied", [](OccupancyGrid& g, int ix, int iy, bool v) { g.set_occupied(Cell{ix, iy}, v); },
-             py::arg("ix"), py::arg("iy"), py::arg("value"))
+             py::arg("ix"), py::arg("iy"), py::arg("value"), "Raises IndexError outside the grid.")
         .def("is_free_point", &OccupancyGrid::is_free_point, py::arg("x"), py::arg("y"),
              "True for a point inside the grid on a free cell.")
         .def_property_readonly("cells", [](py::object self) { return matrix_view(self.cast<OccupancyGrid&>().data(), self); },
                                "Writable zero-copy uint8 view (height, width), 1 = occupied, indexed [iy, ix].")
-        .def_property_readonly("occupied_count", &OccupancyGrid::occupied_count);
+        .def_property_readonly("occupied_count", &OccupancyGrid::occupied_count, "Number of occupied cells.");
 
-    m.def("log_odds_to_probability", &log_odds_to_probability, py::arg("log_odds"));
+    m.def("log_odds_to_probability", &log_odds_to_probability, py::arg("log_odds"), "p = 1 / (1 + exp(-l)).");
     m.def("probability_to_log_odds", &probability_to_log_odds, py::arg("probability"),
           "Raises ValueError unless 0 < probability < 1.");
 }

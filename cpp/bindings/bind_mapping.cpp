@@ -3,6 +3,8 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <memory>
+#include <mutex>
 #include <string>
 
 #include "array_checks.hpp"
@@ -17,16 +19,158 @@ namespace gridnav::bindings {
 
 namespace {
 
-InsertMode parse_mode(const std::string& s, const char* fn) {
-    if (s == "per_scan" || s == "per-scan") return InsertMode::PerScan;
-    if (s == "per_beam" || s == "per-beam") return InsertMode::PerBeam;
-    throw py::value_error(std::string(fn) + ": mode must be 'per_scan' or 'per_beam', got '" + s + "'");
-}
-
 py::array_t<double> to_numpy(const std::vector<double>& v) {
     py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
     std::copy(v.begin(), v.end(), out.mutable_data());
     return out;
+}
+
+// The Python ScanInserter: the core's, and a lock. Its calls release the GIL and share the
+// inserter's scratch, so two threads using one inserter take turns instead of corrupting it.
+class BoundInserter {
+public:
+    BoundInserter(const SensorModel& model, const std::string& mode, const char* fn)
+        : inserter_(model, parse_insert_mode(mode, fn)) {}
+
+    // f(inserter) with the GIL released and the inserter to itself.
+    template <class F>
+    InsertStats run(F&& f) {
+        py::gil_scoped_release release;
+        std::lock_guard<std::mutex> lock(mutex_);
+        return f(inserter_);
+    }
+    const ScanInserter& inserter() const { return inserter_; }
+    std::size_t scratch_bytes() {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return inserter_.scratch().memory_bytes();
+    }
+
+private:
+    ScanInserter inserter_;
+    std::mutex mutex_;
+};
+
+// The four insertions: conversion and shape checks here, everything else in the core. Each serves
+// both the ScanInserter method and the module function of the same name.
+
+InsertStats insert_scan(BoundInserter& self, LogOddsGrid& grid, py::handle origin, py::handle angles_deg,
+                        py::handle ranges, double max_range) {
+    const char* fn = "insert_scan";
+    const Vector2 o = point2(origin, fn, "origin");
+    const CArray<double> a = numeric_array<double>(angles_deg, fn, "angles_deg");
+    const CArray<double> r = numeric_array<double>(ranges, fn, "ranges");
+    check_shape(a, {-1}, fn, "angles_deg");
+    check_shape(r, {a.shape(0)}, fn, "ranges");
+    check_finite(a, fn, "angles_deg");
+    return self.run([&](ScanInserter& ins) { return ins.insert_polar(grid, o, a.data(), r.data(), a.shape(0), max_range); });
+}
+
+InsertStats insert_scan_endpoints(BoundInserter& self, LogOddsGrid& grid, py::handle origin, py::handle endpoints,
+                                  double max_range) {
+    const char* fn = "insert_scan_endpoints";
+    const Vector2 o = point2(origin, fn, "origin");
+    const CArray<double> e = numeric_array<double>(endpoints, fn, "endpoints");
+    check_shape(e, {-1, 2}, fn, "endpoints");
+    check_finite(e, fn, "endpoints");
+    const Eigen::Map<const Points2> pts(e.data(), e.shape(0), 2);
+    return self.run([&](ScanInserter& ins) { return ins.insert_endpoints(grid, o, pts, max_range); });
+}
+
+InsertStats insert_scans(BoundInserter& self, LogOddsGrid& grid, py::handle origins, py::handle angles_deg,
+                         py::handle ranges, double max_range) {
+    const char* fn = "insert_scans";
+    const CArray<double> o = numeric_array<double>(origins, fn, "origins");
+    const CArray<double> a = numeric_array<double>(angles_deg, fn, "angles_deg");
+    const CArray<double> r = numeric_array<double>(ranges, fn, "ranges");
+    check_shape(o, {-1, 2}, fn, "origins");
+    check_shape(a, {o.shape(0), -1}, fn, "angles_deg");
+    check_shape(r, {o.shape(0), a.shape(1)}, fn, "ranges");
+    check_finite(o, fn, "origins");
+    check_finite(a, fn, "angles_deg");
+    const Eigen::Map<const Points2> os(o.data(), o.shape(0), 2);
+    return self.run([&](ScanInserter& ins) { return ins.insert_scans(grid, os, a.data(), r.data(), a.shape(1), max_range); });
+}
+
+InsertStats insert_endpoint_scans(BoundInserter& self, LogOddsGrid& grid, py::handle origins, py::handle endpoints,
+                                  py::handle offsets, double max_range) {
+    const char* fn = "insert_endpoint_scans";
+    const CArray<double> o = numeric_array<double>(origins, fn, "origins");
+    const CArray<double> e = numeric_array<double>(endpoints, fn, "endpoints");
+    const CArray<std::int64_t> off = integer_array<std::int64_t>(offsets, fn, "offsets");
+    check_shape(o, {-1, 2}, fn, "origins");
+    check_shape(e, {-1, 2}, fn, "endpoints");
+    check_shape(off, {-1}, fn, "offsets");  // its length and values: the core
+    check_finite(o, fn, "origins");
+    check_finite(e, fn, "endpoints");
+    const Eigen::Map<const Points2> os(o.data(), o.shape(0), 2), es(e.data(), e.shape(0), 2);
+    const Eigen::Map<const Offsets> offs(off.data(), off.shape(0));
+    return self.run([&](ScanInserter& ins) { return ins.insert_endpoint_scans(grid, os, es, offs, max_range); });
+}
+
+constexpr const char* kModeDoc =
+    "mode 'per-scan' (each cell once per scan, occupied wins; OctoMap's insertPointCloud) or\n"
+    "'per-beam' (each beam in turn; insertRay); 'per_scan' and 'per_beam' are accepted too.";
+
+// Defines `name` twice over `call`: as a ScanInserter method, and as a module function that takes
+// the model and the mode and uses a fresh inserter. `args` name the arguments after the grid.
+template <class... Args, class... Names>
+void def_insertion(py::class_<BoundInserter>& cls, py::module_& m, const char* name,
+                   InsertStats (*call)(BoundInserter&, LogOddsGrid&, Args...), const std::string& doc,
+                   const Names&... args) {
+    cls.def(name, call, py::arg("grid"), args..., doc.c_str());
+    const std::string module_doc = doc + "\n" + kModeDoc;
+    m.def(name,
+          [call, name](LogOddsGrid& grid, const SensorModel& model, Args... rest, const std::string& mode) {
+              BoundInserter inserter(model, mode, name);
+              return call(inserter, grid, rest...);
+          },
+          py::arg("grid"), py::arg("model"), args..., py::arg("mode") = "per_scan", module_doc.c_str());
+}
+
+void bind_insertion(py::module_& m) {
+    py::tuple names(std::size(kInsertModeNames));
+    for (std::size_t i = 0; i < std::size(kInsertModeNames); ++i) names[i] = py::str(kInsertModeNames[i].name);
+    m.attr("INSERT_MODES") = names;
+
+    py::class_<BoundInserter> cls(
+        m, "ScanInserter",
+        "Inserts scans into LogOddsGrids with one sensor model and mode, keeping its working memory\n"
+        "between calls (what the module functions of the same names do with a fresh one). Every call\n"
+        "validates all of its input before the first update, releases the GIL, and returns InsertStats.\n"
+        "One inserter serves one call at a time; calls from several threads take turns.");
+    cls.def(py::init([](const SensorModel& model, const std::string& mode) {
+                return std::make_unique<BoundInserter>(model, mode, "ScanInserter");
+            }),
+            py::arg("model"), py::arg("mode") = "per-scan",
+            (std::string("Raises ValueError for an unknown mode.\n") + kModeDoc).c_str())
+        .def_property_readonly("mode", [](const BoundInserter& b) { return insert_mode_name(b.inserter().mode()); },
+                               "The canonical name of the mode, one of INSERT_MODES.")
+        .def_property_readonly("model", [](const BoundInserter& b) { return b.inserter().model(); },
+                               "The sensor model (a copy).")
+        .def_property_readonly("scratch_bytes", &BoundInserter::scratch_bytes,
+                               "Bytes of working memory kept between calls.");
+
+    def_insertion(cls, m, "insert_scan", &insert_scan,
+                  "Insert one scan: beam angles (B,) in degrees and ranges (B,), +inf or > max_range a miss.\n"
+                  "Raises ValueError for a bad origin, negative or NaN ranges, non-finite angles, wrong shapes\n"
+                  "or max_range <= 0; nothing is written then.",
+                  py::arg("origin"), py::arg("angles_deg"), py::arg("ranges"), py::arg("max_range"));
+    def_insertion(cls, m, "insert_scan_endpoints", &insert_scan_endpoints,
+                  "Insert one scan given as beam endpoints (B, 2): a beam no longer than max_range is a hit\n"
+                  "and ends in the cell it enters at its endpoint (on a cell boundary, the cell beyond it).\n"
+                  "Raises ValueError like insert_scan.",
+                  py::arg("origin"), py::arg("endpoints"), py::arg("max_range"));
+    def_insertion(cls, m, "insert_scans", &insert_scans,
+                  "Insert S scans in one call: origins (S, 2), angles_deg (S, B), ranges (S, B); the same as S\n"
+                  "insert_scan calls. Everything is validated before the first update, so a bad scan leaves\n"
+                  "the grid untouched; the error names the scan.",
+                  py::arg("origins"), py::arg("angles_deg"), py::arg("ranges"), py::arg("max_range"));
+    def_insertion(cls, m, "insert_endpoint_scans", &insert_endpoint_scans,
+                  "Insert S scans given as endpoints in one call: origins (S, 2), endpoints (N, 2) and integer\n"
+                  "offsets (S + 1,): scan i's beams are endpoints[offsets[i]:offsets[i + 1]]. offsets starts at\n"
+                  "0, never decreases and ends at N. The same as S insert_scan_endpoints calls, validated\n"
+                  "before the first update.",
+                  py::arg("origins"), py::arg("endpoints"), py::arg("offsets"), py::arg("max_range"));
 }
 
 }  // namespace
@@ -41,26 +185,32 @@ void bind_mapping(py::module_& m) {
                     py::arg("p_hit_given_free"),
                     "l_occ = log(p(z=1|m=1) / p(z=1|m=0)), l_free = -log(p(z=0|m=0) / p(z=0|m=1)).\n"
                     "Raises ValueError unless both lie in (0, 1) and p_hit_given_occupied > p_hit_given_free.")
-        .def_readonly("l_occ", &SensorModel::l_occ)
-        .def_readonly("l_free", &SensorModel::l_free)
-        .def("__repr__", [](const SensorModel& s) {
-            return "SensorModel(l_occ=" + std::to_string(s.l_occ) + ", l_free=" + std::to_string(s.l_free) + ")";
-        });
+        .def_readonly("l_occ", &SensorModel::l_occ, "Log-odds added to a cell measured occupied (> 0).")
+        .def_readonly("l_free", &SensorModel::l_free, "Log-odds added to a cell measured free (< 0).")
+        .def("__repr__",
+             [](const SensorModel& s) {
+                 return "SensorModel(l_occ=" + format_number(s.l_occ) + ", l_free=" + format_number(s.l_free) + ")";
+             },
+             "SensorModel(l_occ=..., l_free=...).");
 
     py::class_<InsertStats>(m, "InsertStats", "How many cell updates one insertion made.")
-        .def_readonly("free_updates", &InsertStats::free_updates)
-        .def_readonly("occupied_updates", &InsertStats::occupied_updates)
-        .def("__repr__", [](const InsertStats& s) {
-            return "InsertStats(free_updates=" + std::to_string(s.free_updates) +
-                   ", occupied_updates=" + std::to_string(s.occupied_updates) + ")";
-        });
+        .def_readonly("free_updates", &InsertStats::free_updates, "Cell updates with l_free.")
+        .def_readonly("occupied_updates", &InsertStats::occupied_updates, "Cell updates with l_occ.")
+        .def("__repr__",
+             [](const InsertStats& s) {
+                 return "InsertStats(free_updates=" + std::to_string(s.free_updates) +
+                        ", occupied_updates=" + std::to_string(s.occupied_updates) + ")";
+             },
+             "InsertStats(free_updates=..., occupied_updates=...).");
 
     py::class_<BeamFan>(m, "BeamFan",
                         "A fan of beams centred on a heading. Angles in degrees, measured from +x toward +y.")
-        .def(py::init<int, double, double>(), py::arg("beam_count"), py::arg("step_deg"), py::arg("max_range"))
-        .def_property_readonly("beam_count", &BeamFan::beam_count)
-        .def_property_readonly("step_deg", &BeamFan::step_deg)
-        .def_property_readonly("max_range", &BeamFan::max_range)
+        .def(py::init<int, double, double>(), py::arg("beam_count"), py::arg("step_deg"), py::arg("max_range"),
+             "beam_count beams step_deg apart, centred on the heading, each measuring up to max_range.\n"
+             "Raises ValueError for beam_count < 1, a non-finite step or max_range <= 0.")
+        .def_property_readonly("beam_count", &BeamFan::beam_count, "Number of beams.")
+        .def_property_readonly("step_deg", &BeamFan::step_deg, "Degrees between neighbouring beams.")
+        .def_property_readonly("max_range", &BeamFan::max_range, "The longest range measured, world units.")
         .def("angles_deg", [](const BeamFan& f, double heading_deg) { return to_numpy(f.angles_deg(heading_deg)); },
              py::arg("heading_deg"), "Beam angles (beam_count,) in degrees.")
         .def("simulate",
@@ -77,23 +227,20 @@ void bind_mapping(py::module_& m) {
              "max_range, +inf for a miss. Raises ValueError for a non-finite pose or one outside the world.")
         .def("simulate_many",
              [](const BeamFan& f, const OccupancyGrid& world, py::handle poses) {
-                 CArray<double> p = numeric_array<double>(poses, "BeamFan.simulate_many", "poses");
+                 const CArray<double> p = numeric_array<double>(poses, "BeamFan.simulate_many", "poses");
                  check_shape(p, {-1, 3}, "BeamFan.simulate_many", "poses");
-                 const py::ssize_t n = p.shape(0);
-                 const py::ssize_t b = f.beam_count();
-                 py::array_t<double> out({n, b});
+                 const Eigen::Map<const Poses3> ps(p.data(), p.shape(0), 3);
+                 py::array_t<double> out({p.shape(0), static_cast<py::ssize_t>(f.beam_count())});
                  double* o = out.mutable_data();
-                 const double* in = p.data();
                  {
                      py::gil_scoped_release release;
-                     for (py::ssize_t i = 0; i < n; ++i) {
-                         const std::vector<double> r = f.simulate(world, in[3 * i], in[3 * i + 1], in[3 * i + 2]);
-                         std::copy(r.begin(), r.end(), o + i * b);
-                     }
+                     f.simulate_many(world, ps, o);
                  }
                  return out;
              },
-             py::arg("world"), py::arg("poses"), "poses (S, 3) as x, y, heading_deg -> ranges (S, beam_count).");
+             py::arg("world"), py::arg("poses"),
+             "poses (S, 3) as x, y, heading_deg -> ranges (S, beam_count), each row what simulate returns.\n"
+             "Raises ValueError naming the first bad pose before simulating any.");
 
     m.def("direction_from_degrees",
           [](double a) {
@@ -131,80 +278,7 @@ void bind_mapping(py::module_& m) {
           "ends at the first occupied cell and hit tells whether it did. Exact corner crossings step in\n"
           "y first.");
 
-    m.def("insert_scan",
-          [](LogOddsGrid& grid, const SensorModel& model, py::handle origin, py::handle angles_deg,
-             py::handle ranges, double max_range, const std::string& mode) {
-              const char* fn = "insert_scan";
-              const Vector2 o = point2(origin, fn, "origin");
-              CArray<double> a = numeric_array<double>(angles_deg, fn, "angles_deg");
-              CArray<double> r = numeric_array<double>(ranges, fn, "ranges");
-              check_shape(a, {-1}, fn, "angles_deg");
-              check_shape(r, {a.shape(0)}, fn, "ranges");
-              ScanInserter inserter(model, parse_mode(mode, fn));
-              py::gil_scoped_release release;
-              return inserter.insert_polar(grid, o, a.data(), r.data(), a.shape(0), max_range);
-          },
-          py::arg("grid"), py::arg("model"), py::arg("origin"), py::arg("angles_deg"), py::arg("ranges"),
-          py::arg("max_range"), py::arg("mode") = "per_scan",
-          "Insert one scan: beam angles (B,) in degrees and ranges (B,) (+inf or > max_range = miss).\n"
-          "mode 'per_scan' (each cell once, occupied wins) or 'per_beam'. Raises ValueError for a bad\n"
-          "origin, negative or NaN ranges, wrong shapes; nothing is written then.");
-
-    m.def("insert_scan_endpoints",
-          [](LogOddsGrid& grid, const SensorModel& model, py::handle origin, py::handle endpoints, double max_range,
-             const std::string& mode) {
-              const char* fn = "insert_scan_endpoints";
-              const Vector2 o = point2(origin, fn, "origin");
-              CArray<double> e = numeric_array<double>(endpoints, fn, "endpoints");
-              check_shape(e, {-1, 2}, fn, "endpoints");
-              check_finite(e, fn, "endpoints");
-              Eigen::Map<const Points2> pts(e.data(), e.shape(0), 2);
-              ScanInserter inserter(model, parse_mode(mode, fn));
-              py::gil_scoped_release release;
-              return inserter.insert_endpoints(grid, o, pts, max_range);
-          },
-          py::arg("grid"), py::arg("model"), py::arg("origin"), py::arg("endpoints"), py::arg("max_range"),
-          py::arg("mode") = "per_scan",
-          "Insert one scan given as beam endpoints (B, 2): a beam no longer than max_range is a hit.");
-
-    m.def("insert_scans",
-          [](LogOddsGrid& grid, const SensorModel& model, py::handle origins, py::handle angles_deg,
-             py::handle ranges, double max_range, const std::string& mode) {
-              const char* fn = "insert_scans";
-              CArray<double> o = numeric_array<double>(origins, fn, "origins");
-              CArray<double> a = numeric_array<double>(angles_deg, fn, "angles_deg");
-              CArray<double> r = numeric_array<double>(ranges, fn, "ranges");
-              check_shape(o, {-1, 2}, fn, "origins");
-              check_shape(a, {o.shape(0), -1}, fn, "angles_deg");
-              check_shape(r, {o.shape(0), a.shape(1)}, fn, "ranges");
-              check_finite(o, fn, "origins");
-              for (py::ssize_t i = 0; i < o.shape(0); ++i) {
-                  if (!grid.geometry().contains_point(o.data()[2 * i], o.data()[2 * i + 1])) {
-                      throw py::value_error(std::string(fn) + ": origins[" + std::to_string(i) + "] lies outside the grid");
-                  }
-              }
-              for (py::ssize_t i = 0; i < r.size(); ++i) {
-                  const double v = r.data()[i];
-                  if (std::isnan(v) || v < 0.0) throw py::value_error(std::string(fn) + ": ranges must be >= 0 or +inf");
-              }
-              check_finite(a, fn, "angles_deg");
-              if (std::isnan(max_range) || !(max_range > 0.0)) throw py::value_error(std::string(fn) + ": max_range must be > 0");
-              ScanInserter inserter(model, parse_mode(mode, fn));
-              const long long beams = a.shape(1);
-              InsertStats total;
-              py::gil_scoped_release release;
-              for (py::ssize_t i = 0; i < o.shape(0); ++i) {
-                  const InsertStats s = inserter.insert_polar(grid, Vector2(o.data()[2 * i], o.data()[2 * i + 1]),
-                                                              a.data() + i * beams, r.data() + i * beams, beams, max_range);
-                  total.free_updates += s.free_updates;
-                  total.occupied_updates += s.occupied_updates;
-              }
-              return total;
-          },
-          py::arg("grid"), py::arg("model"), py::arg("origins"), py::arg("angles_deg"), py::arg("ranges"),
-          py::arg("max_range"), py::arg("mode") = "per_scan",
-          "Insert S scans in one call: origins (S, 2), angles_deg (S, B), ranges (S, B). All inputs are\n"
-          "validated before the first update, so a bad scan leaves the grid untouched.");
+    bind_insertion(m);
 }
 
 }  // namespace gridnav::bindings

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -81,17 +82,27 @@ std::string GridGeometry::describe() const {
 
 namespace {
 
-// The fewest significant digits that read back as v (max_digits always do); %g for inf and nan.
+// The fewest significant digits that read back as v (max_digits always do), in fixed notation
+// unless the exponent is below -5 or not below max_digits (where %g would switch too, but %g also
+// switches for 1200 at two digits); %g for inf and nan.
 template <class T, class Parse>
 std::string shortest(T v, int max_digits, Parse parse) {
-    char buf[32];
+    char buf[48];
     if (!std::isfinite(v)) {
         std::snprintf(buf, sizeof buf, "%g", static_cast<double>(v));
         return buf;
     }
-    for (int digits = 1; digits <= max_digits; ++digits) {
-        std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(v));
+    int digits = 1;
+    for (; digits < max_digits; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*e", digits - 1, static_cast<double>(v));
         if (parse(buf) == v) break;
+    }
+    std::snprintf(buf, sizeof buf, "%.*e", digits - 1, static_cast<double>(v));
+    const int exponent = std::atoi(std::strchr(buf, 'e') + 1);
+    if (exponent >= -5 && exponent < max_digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", std::max(digits, exponent + 1), static_cast<double>(v));
+    } else {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(v));
     }
     return buf;
 }
