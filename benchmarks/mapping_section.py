@@ -12,23 +12,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+from bench_commands import run_bench, run_json_lines
+from bench_statistics import median
+from figure_files import save_figure
+from report_format import format_bytes, format_rate, markdown_table
+from section_protocol import Context, Section, TargetCheck
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402  (after figure_files, which picks the file backend)
 from matplotlib.ticker import NullFormatter  # noqa: E402
-
-from bench_tools import (  # noqa: E402
-    Context,
-    Section,
-    TargetCheck,
-    bench,
-    format_bytes,
-    format_rate,
-    markdown_table,
-    median,
-    run_json_lines,
-)
 
 SCANS = 1000
 BEAMS = 360
@@ -41,7 +32,7 @@ OCTOMAP_SCANS = {50: SCANS, 200: SCANS}
 GRIDNAV_REPETITIONS = 9
 # gridnav's rows against its own floor: one process running floor, per-scan and per-beam in turn
 # (gridnav_bench scaling with a single value), so that each triple is measured within a fraction of
-# a second and a busy moment of the shared machine cannot fall on one row only.
+# a second and a busy moment of a shared machine cannot fall on one row only.
 PAIRED_REPETITIONS = 15
 
 LABELS = {
@@ -93,8 +84,9 @@ def _jobs(range_cells: int, quick: bool) -> list[Job]:
 def _measure_range(ctx: Context, range_cells: int, scans_dir: Path) -> tuple[dict[str, Measured], dict[str, Any]]:
     jobs = _jobs(range_cells, ctx.quick)
     full_scans = jobs[0].scans
-    dumped = bench(ctx, "dump-scans", range=range_cells, scans=full_scans, beams=BEAMS, map=MAP_CELLS, out=scans_dir)[0]
-    setup = bench(ctx, "mapping", variant="setup", range=range_cells, scans=full_scans, beams=BEAMS, map=MAP_CELLS)[0]
+    workload = {"range": range_cells, "beams": BEAMS, "map": MAP_CELLS}
+    dumped = run_bench(ctx.bench_exe, "dump-scans", **workload, scans=full_scans, out=scans_dir)[0]
+    setup = run_bench(ctx.bench_exe, "mapping", **workload, variant="setup", scans=full_scans)[0]
     runs: dict[str, list[dict[str, Any]]] = {job.key: [] for job in jobs}
     # gridnav's runs take a fraction of a second, OctoMap's many seconds: on a shared machine the
     # medians of gridnav's ratios to one another need more rounds than OctoMap's hundredfold ratios.
@@ -111,8 +103,8 @@ def _measure_range(ctx: Context, range_cells: int, scans_dir: Path) -> tuple[dic
             else:
                 # OctoMap's own update count is recomputed (untimed) in the first repetition only.
                 count = rep == 0 and job.variant.startswith("octomap")
-                result = bench(ctx, "mapping", variant=job.variant, range=range_cells, scans=job.scans, beams=BEAMS,
-                               map=MAP_CELLS, count=count)[0]
+                result = run_bench(ctx.bench_exe, "mapping", **workload, variant=job.variant, scans=job.scans,
+                                   count=count)[0]
             runs[job.key].append(result)
         ctx.log(f"  range {range_cells}: round {rep + 1}/{rounds} done")
     measured = {}
@@ -126,8 +118,8 @@ def _measure_range(ctx: Context, range_cells: int, scans_dir: Path) -> tuple[dic
             scratch_bytes=results[-1].get("scratch_bytes", 0),
             peak_rss_bytes=max(r["peak_rss_bytes"] for r in results),
         )
-    paired = bench(ctx, "scaling", axis="range", values=range_cells, scans=full_scans, beams=BEAMS, map=MAP_CELLS,
-                   repetitions=1 if ctx.quick else PAIRED_REPETITIONS)[0]
+    paired = run_bench(ctx.bench_exe, "scaling", axis="range", values=range_cells, scans=full_scans, beams=BEAMS,
+                       map=MAP_CELLS, repetitions=1 if ctx.quick else PAIRED_REPETITIONS)[0]
     # The Python batch call runs right after the C++ per-scan run in every round; the median of the
     # rounds' ratios cancels the load that a shared machine puts on both, where a ratio of two medians
     # taken over different moments would not.
@@ -201,9 +193,7 @@ def _plot(results: dict[int, dict[str, Measured]], path: Path) -> None:
     axes[0].set_yticklabels(["floor", "per-scan", "per-beam", "Python batch", "insertPointCloud", "insertRay"])
     axes[0].invert_yaxis()
     fig.suptitle("Mapping throughput: 360-beam scans into a 1000 x 1000 grid")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
 
 
 def mapping_throughput(ctx: Context) -> Section:
@@ -274,7 +264,7 @@ def mapping_throughput(ctx: Context) -> Section:
 
     m50 = results[50]
     data["memory"] = {
-        "canonical_grid_bytes": bench(ctx, "machine")[0]["canonical_grid_bytes"],
+        "canonical_grid_bytes": run_bench(ctx.bench_exe, "machine")[0]["canonical_grid_bytes"],
         "per_scan_scratch_bytes_range_50": m50["per_scan"].scratch_bytes,
         "per_scan_scratch_bytes_range_200": results[200]["per_scan"].scratch_bytes,
         "octomap_tree_bytes_range_50": m50["octomap_cloud"].map_bytes,

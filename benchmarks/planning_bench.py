@@ -1,11 +1,10 @@
 """The planning benchmarks: gridnav's RRT and RRT* beside OMPL's RRT, RRTstar, InformedRRTstar and
 RRTConnect, OMPL's nearest-neighbour structures, and the planners' scaling with iterations.
 
-`run_planning_benchmarks(bench_exe, docs_dir)` runs gridnav_plan_bench (benchmarks/planning/*.cpp) and
-returns the markdown section (tables, links to the PNG figures it saves in docs_dir) and the headline
-figures, nested as {"planning": {"canonical": {...}, "movingai": {...}}}, and its targets; run_all.py
-puts them into docs/performance.md and performance.json. Run as a script it prints them (a quick look
-while developing):
+`planning(ctx)` is a section of the report (section_protocol.py): it runs gridnav_plan_bench
+(benchmarks/planning/*.cpp) and returns the markdown (tables, links to the PNG figures it saves in
+ctx.out_dir), the headline figures, nested as {"planning": {"canonical": {...}, "movingai": {...}}},
+and the planning targets. Run as a script it prints them (a quick look while developing):
 
     python benchmarks/planning_bench.py [--bench-exe build/bench/gridnav_plan_bench] [--docs-dir docs] [--quick]
 
@@ -18,10 +17,7 @@ context only.
 from __future__ import annotations
 
 import argparse
-import json
 import math
-import statistics
-import subprocess
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,8 +25,11 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from bench_tools import TargetCheck  # noqa: E402
+from bench_commands import run_bench  # noqa: E402
+from bench_statistics import geometric_mean, median, power_law_fit  # noqa: E402
 from planning_plots import plot_convergence, plot_first_solutions, plot_nearest, plot_scaling  # noqa: E402
+from report_format import format_number, format_percent, markdown_table  # noqa: E402
+from section_protocol import Context, Section, TargetCheck  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 MOVINGAI_DIR = ROOT / "data" / "movingai"
@@ -46,6 +45,8 @@ MOVINGAI_QUERIES = (0, 1)
 MOVINGAI_ANYTIME_QUERY = 1  # the longest query of each map: the RRT* family runs on it
 MOVINGAI_STEP = 10.0  # cells; the canonical problem keeps its own 25 and 10
 MOVINGAI_GOAL_RADIUS = 2.0
+# The canonical square obstacle's extent, in x and in y alike: cells 250..500 (docs/conventions.md).
+CANONICAL_SQUARE = (249.5, 500.5)
 
 SEEDS = 30
 BUDGETS = (0.1, 1.0)  # seconds: the RRT* family's path after each
@@ -70,17 +71,6 @@ SCALING_ITERATIONS = [1000, 3000, 10000, 30000, 100000]
 SCALING_SEEDS = 3
 
 
-def bench(exe: Path, command: str, **options: Any) -> list[dict[str, Any]]:
-    """gridnav_plan_bench COMMAND --key value ... (underscores in keys become dashes)."""
-    cmd = [str(exe), command]
-    for key, value in options.items():
-        cmd += [f"--{key.replace('_', '-')}", ",".join(map(str, value)) if isinstance(value, list) else str(value)]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise RuntimeError(f"{' '.join(cmd)} failed ({proc.returncode}): {proc.stderr.strip()}")
-    return [json.loads(line) for line in proc.stdout.splitlines() if line.strip()]
-
-
 def movingai_options(map_name: str, scen_name: str, query: int) -> dict[str, Any]:
     return {"map": MOVINGAI_DIR / map_name, "scen": MOVINGAI_DIR / scen_name, "query": query,
             "step": MOVINGAI_STEP, "goal_radius": MOVINGAI_GOAL_RADIUS}
@@ -99,9 +89,9 @@ class ProblemRuns:
 
 
 def compare(exe: Path, problem_options: dict[str, Any], planners: list[str], budget: float, seeds: int) -> ProblemRuns:
-    lines = bench(exe, "compare", **problem_options, planners=planners, seeds=seeds,
-                  first_limit=FIRST_SOLUTION_LIMIT, budget=budget)
-    optimum = bench(exe, "optimum", **problem_options)[0]["length"]
+    lines = run_bench(exe, "compare", **problem_options, planners=planners, seeds=seeds,
+                      first_limit=FIRST_SOLUTION_LIMIT, budget=budget)
+    optimum = run_bench(exe, "optimum", **problem_options)[0]["length"]
     runs = [r for r in lines if r["kind"] == "run"]
     invalid = [r for r in runs if r["solved"] and not r["path_valid"]]
     if invalid:
@@ -113,10 +103,6 @@ def length_at(run: dict[str, Any], t: float) -> float:
     """The path an anytime run would have returned had it stopped after t seconds; inf without one."""
     lengths = [length for when, length in run["improvements"] if when <= t]
     return lengths[-1] if lengths else math.inf
-
-
-def median(values: list[float]) -> float:
-    return statistics.median(values) if values else math.nan
 
 
 def first_solution_time(run: dict[str, Any]) -> float:
@@ -135,24 +121,6 @@ def median_gap(runs: list[dict[str, Any]], optimum: float, t: float) -> float:
     return median([gap(length_at(r, t), optimum) for r in runs])
 
 
-def fmt(x: float, digits: int = 3) -> str:
-    if math.isnan(x):
-        return "-"
-    if math.isinf(x):
-        return "inf"
-    return f"{x:.{digits}g}"
-
-
-def pct(x: float) -> str:
-    return "-" if math.isnan(x) else "inf" if math.isinf(x) else f"{100 * x:.2f}%"
-
-
-def markdown_table(header: list[str], rows: list[list[str]]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(row) + " |" for row in rows]
-    return "\n".join(lines) + "\n"
-
-
 def check_optimum(runs: ProblemRuns) -> None:
     """No planner may beat the optimum: a shorter path would prove the visibility graph wrong."""
     shortest = min((r["final_length"] for r in runs.runs if r["solved"]), default=math.inf)
@@ -160,11 +128,14 @@ def check_optimum(runs: ProblemRuns) -> None:
         raise RuntimeError(f"{runs.problem['problem']}: a path of {shortest} beats the optimum {runs.optimum}")
 
 
-def canonical_reference() -> float:
-    """The canonical optimum by gridnav.shortest_path (Python, around the obstacle's rectangle)."""
-    from gridnav.shortest_path import shortest_path
-
-    return shortest_path((70.0, 422.0), (658.0, 435.0), [(249.5, 249.5, 500.5, 500.5)])[0]
+def canonical_reference(problem: dict[str, Any]) -> float:
+    """The canonical optimum worked out by hand, to check the visibility-graph search: the start lies
+    left of the square and the goal right of it, so the shortest path runs to a corner of the square's
+    left side, along its top or bottom side, and from the corner there to the goal."""
+    lo, hi = CANONICAL_SQUARE
+    start, goal = (problem["start_x"], problem["start_y"]), (problem["goal_x"], problem["goal_y"])
+    assert start[0] < lo and goal[0] > hi, "the start left of the square, the goal right of it"
+    return min(math.dist(start, (lo, y)) + (hi - lo) + math.dist((hi, y), goal) for y in (lo, hi))
 
 
 def canonical_section(canon: ProblemRuns) -> tuple[str, dict[str, float]]:
@@ -177,10 +148,10 @@ def canonical_section(canon: ProblemRuns) -> tuple[str, dict[str, float]]:
         t_first = median([first_solution_time(r) for r in runs])
         base = base_star_first if anytime else base_first
         rows.append([
-            LABELS[planner], f"{success_rate(runs):.0%}", fmt(1e3 * t_first), fmt(t_first / base),
-            fmt(median([r["first_length"] for r in runs if r["solved"]]), 5),
-            *(pct(median_gap(runs, canon.optimum, b)) if anytime else "-" for b in BUDGETS),
-            fmt(median([r["iterations"] / r["elapsed_s"] for r in runs]) if anytime else math.nan),
+            LABELS[planner], f"{success_rate(runs):.0%}", format_number(1e3 * t_first), format_number(t_first / base),
+            format_number(median([r["first_length"] for r in runs if r["solved"]]), 5),
+            *(format_percent(median_gap(runs, canon.optimum, b)) if anytime else "-" for b in BUDGETS),
+            format_number(median([r["iterations"] / r["elapsed_s"] for r in runs]) if anytime else math.nan),
         ])
     header = ["planner", "success", "time to first solution (ms)", "vs gridnav (same kind)",
               "first path length", *(f"gap after {b:g} s" for b in BUDGETS), "iterations/s"]
@@ -207,9 +178,10 @@ def movingai_first_section(problems: list[ProblemRuns]) -> tuple[str, dict[str, 
             runs = p.of(planner)
             lengths = [r["first_length"] for r in runs if r["solved"]]
             rows.append([
-                p.problem["problem"], LABELS[planner], f"{success_rate(runs):.0%}", fmt(1e3 * t[planner]),
-                fmt(t[planner] / t["gridnav-rrt"]), fmt(median(lengths) / p.optimum),
-                fmt(median([r["iterations"] for r in runs])), fmt(median([r["vertices"] for r in runs])),
+                p.problem["problem"], LABELS[planner], f"{success_rate(runs):.0%}", format_number(1e3 * t[planner]),
+                format_number(t[planner] / t["gridnav-rrt"]), format_number(median(lengths) / p.optimum),
+                format_number(median([r["iterations"] for r in runs])),
+                format_number(median([r["vertices"] for r in runs])),
             ])
     header = ["query", "planner", "success", "time to first solution (ms)", "vs gridnav RRT",
               "first path / optimum", "iterations", "vertices"]
@@ -217,7 +189,7 @@ def movingai_first_section(problems: list[ProblemRuns]) -> tuple[str, dict[str, 
     ompl = [r for p in problems for r in p.of("ompl-rrt")]
     headline = {
         # The geometric mean over the queries of (OMPL RRT's median / gridnav RRT's median).
-        "rrt_first_solution_vs_ompl": math.exp(statistics.fmean(math.log(x) for x in ratios)),
+        "rrt_first_solution_vs_ompl": geometric_mean(ratios),
         "rrt_first_solution_vs_ompl_min": min(ratios),
         "success_rate": success_rate(gridnav),
         "ompl_success_rate": success_rate(ompl),
@@ -232,9 +204,9 @@ def ratio_breakdown(problems: list[ProblemRuns]) -> str:
     for p in problems:
         t = {k: median([first_solution_time(r) for r in p.of(k)]) for k in ("gridnav-rrt", "ompl-rrt")}
         it = {k: median([r["iterations"] for r in p.of(k)]) for k in ("gridnav-rrt", "ompl-rrt")}
-        rows.append([p.problem["problem"], fmt(t["ompl-rrt"] / t["gridnav-rrt"]),
-                     fmt(it["ompl-rrt"] / it["gridnav-rrt"]),
-                     fmt((t["ompl-rrt"] / it["ompl-rrt"]) / (t["gridnav-rrt"] / it["gridnav-rrt"]))])
+        rows.append([p.problem["problem"], format_number(t["ompl-rrt"] / t["gridnav-rrt"]),
+                     format_number(it["ompl-rrt"] / it["gridnav-rrt"]),
+                     format_number((t["ompl-rrt"] / it["ompl-rrt"]) / (t["gridnav-rrt"] / it["gridnav-rrt"]))])
     return markdown_table(["query", "OMPL RRT / gridnav RRT (time)", "= OMPL's / gridnav's iterations",
                            "x time per iteration, OMPL vs gridnav"], rows)
 
@@ -252,8 +224,8 @@ def movingai_anytime_section(problems: list[ProblemRuns]) -> tuple[str, dict[str
                 ompl.append(g)
             rows.append([
                 p.problem["problem"], LABELS[planner], f"{success_rate(runs):.0%}",
-                fmt(1e3 * median([first_solution_time(r) for r in runs])), pct(g),
-                fmt(median([r["iterations"] for r in runs])),
+                format_number(1e3 * median([first_solution_time(r) for r in runs])), format_percent(g),
+                format_number(median([r["iterations"] for r in runs])),
             ])
     header = ["query", "planner", "success", "time to first solution (ms)",
               f"gap after {MOVINGAI_BUDGET:g} s", "iterations"]
@@ -262,15 +234,17 @@ def movingai_anytime_section(problems: list[ProblemRuns]) -> tuple[str, dict[str
     return markdown_table(header, rows), headline
 
 
-def optimum_table(problems: list[ProblemRuns], canonical_python: float) -> str:
+def optimum_table(problems: list[ProblemRuns], canonical_by_hand: float) -> str:
     rows = []
     for p in problems:
         octile = p.problem["octile_length"]
+        reference = (f"{canonical_by_hand:.4f} (around the square, by hand)" if octile is None
+                     else f"{octile:.4f} (8-connected, .scen)")
+        start, goal = (p.problem["start_x"], p.problem["start_y"]), (p.problem["goal_x"], p.problem["goal_y"])
+        query = f"({start[0]:g}, {start[1]:g}) -> ({goal[0]:g}, {goal[1]:g})"
         rows.append([p.problem["problem"], f"{p.problem['width']} x {p.problem['height']}",
-                     f"{p.problem['free_fraction']:.0%}",
-                     f"({p.problem['start_x']:g}, {p.problem['start_y']:g}) -> ({p.problem['goal_x']:g}, {p.problem['goal_y']:g})",
-                     f"{p.problem['step']:g} / {p.problem['goal_radius']:g}", f"{p.optimum:.4f}",
-                     f"{canonical_python:.4f} (gridnav.shortest_path)" if octile is None else f"{octile:.4f} (8-connected, .scen)"])
+                     f"{p.problem['free_fraction']:.0%}", query,
+                     f"{p.problem['step']:g} / {p.problem['goal_radius']:g}", f"{p.optimum:.4f}", reference])
     return markdown_table(["problem", "cells", "free", "query", "step / goal radius", "any-angle optimum",
                            "reference"], rows)
 
@@ -280,40 +254,36 @@ def nearest_section(lines: list[dict[str, Any]]) -> str:
     gnat = {r["size"]: r for r in lines if r["structure"] == "gnat"}
     for r in lines:
         g = gnat[r["size"]]
-        rows.append([r["structure"], f"{r['size']:,}", fmt(1e6 * r["insert_s"]), fmt(1e6 * r["nearest_s"]),
-                     fmt(r["nearest_s"] / g["nearest_s"]), fmt(r["near_radius"]), fmt(1e6 * r["near_s"]),
+        rows.append([r["structure"], f"{r['size']:,}", format_number(1e6 * r["insert_s"]),
+                     format_number(1e6 * r["nearest_s"]), format_number(r["nearest_s"] / g["nearest_s"]),
+                     format_number(r["near_radius"]), format_number(1e6 * r["near_s"]),
                      f"{r['queries']:,}", f"{r['exact_fraction']:.1%}"])
     return markdown_table(["structure", "points", "insert (us)", "nearest (us)", "nearest vs GNAT",
                            "RRT* radius", "radius query (us)", "queries", "nearest exact"], rows)
 
 
-def scaling_fit(lines: list[dict[str, Any]], planner: str) -> tuple[list[int], list[float], float]:
-    """Median time per iteration count, and the slope of log time against log iterations."""
-    import numpy as np
-
+def scaling_medians(lines: list[dict[str, Any]], planner: str) -> tuple[list[int], list[float]]:
+    """The iteration counts and the median time at each."""
     sizes = sorted({r["iterations"] for r in lines if r["planner"] == planner})
     times = [median([r["elapsed_s"] for r in lines if r["planner"] == planner and r["iterations"] == n]) for n in sizes]
-    slope = float(np.polyfit(np.log10(sizes), np.log10(times), 1)[0])
-    return sizes, times, slope
+    return sizes, times
 
 
-def run_planning_benchmarks(bench_exe: Path, docs_dir: Path,
-                            quick: bool = False) -> tuple[str, dict, list[TargetCheck]]:
-    """Run the planning benchmarks; return the markdown section, {"planning": {...}} headline figures
-    and the planning targets of issue 4, measured.
-
-    quick: 3 seeds and smaller sweeps, a smoke run for development (not for the report).
-    """
+def planning(ctx: Context) -> Section:
+    """gridnav's RRT / RRT* beside OMPL's planners, OMPL's nearest-neighbour structures, planner scaling.
+    The quick run takes 3 seeds and smaller sweeps."""
+    ctx.log("planning")
+    bench_exe, docs_dir = ctx.plan_bench_exe, ctx.out_dir
     docs_dir.mkdir(parents=True, exist_ok=True)
-    seeds = 3 if quick else SEEDS
-    nearest_sizes = NEAREST_SIZES[:3] if quick else NEAREST_SIZES
-    scaling_iterations = SCALING_ITERATIONS[:3] if quick else SCALING_ITERATIONS
+    seeds = 3 if ctx.quick else SEEDS
+    nearest_sizes = NEAREST_SIZES[:3] if ctx.quick else NEAREST_SIZES
+    scaling_iterations = SCALING_ITERATIONS[:3] if ctx.quick else SCALING_ITERATIONS
     canon = compare(bench_exe, {"problem": "canonical"}, FIRST_SOLUTION_PLANNERS + ANYTIME_PLANNERS, max(BUDGETS),
                     seeds)
     check_optimum(canon)
-    canonical_python = canonical_reference()
-    if abs(canon.optimum - canonical_python) > 1e-4:
-        raise RuntimeError(f"visibility-graph optimum {canon.optimum} != shortest_path {canonical_python}")
+    canonical_by_hand = canonical_reference(canon.problem)
+    if abs(canon.optimum - canonical_by_hand) > 1e-4:
+        raise RuntimeError(f"visibility-graph optimum {canon.optimum} != {canonical_by_hand} around the square")
     first, anytime = [], []
     for map_name, scen_name in MOVINGAI:
         for q in MOVINGAI_QUERIES:
@@ -323,14 +293,15 @@ def run_planning_benchmarks(bench_exe: Path, docs_dir: Path,
                                ANYTIME_PLANNERS, MOVINGAI_BUDGET, seeds))
     for p in first + anytime:
         check_optimum(p)
-    nearest = bench(bench_exe, "nearest", sizes=nearest_sizes, queries=NEAREST_QUERIES,
-                    linear_queries=NEAREST_LINEAR_QUERIES)
-    scaling = bench(bench_exe, "scaling", iterations=scaling_iterations, seeds=SCALING_SEEDS)
+    nearest = run_bench(bench_exe, "nearest", sizes=nearest_sizes, queries=NEAREST_QUERIES,
+                        linear_queries=NEAREST_LINEAR_QUERIES)
+    scaling = run_bench(bench_exe, "scaling", iterations=scaling_iterations, seeds=SCALING_SEEDS)
 
     canon_table, canon_headline = canonical_section(canon)
     first_table, first_headline = movingai_first_section(first)
     anytime_table, anytime_headline = movingai_anytime_section(anytime)
-    fits = {planner: scaling_fit(scaling, planner) for planner in ("rrt", "rrt-star")}
+    scaling_names = {"rrt": "gridnav RRT", "rrt-star": "gridnav RRT*"}
+    scaling_times = {scaling_names[planner]: scaling_medians(scaling, planner) for planner in scaling_names}
     radius_note = ", ".join(f"{r['near_radius']:.3g} at {r['size']:,} vertices"
                             for r in nearest if r["structure"] == "gnat")
 
@@ -341,8 +312,7 @@ def run_planning_benchmarks(bench_exe: Path, docs_dir: Path,
                                                   for planner in FIRST_SOLUTION_PLANNERS}) for p in [canon] + first],
                          docs_dir / "performance_planning_first_solution.png")
     plot_nearest(nearest, docs_dir / "performance_planning_nearest.png")
-    plot_scaling({name: fits[planner] for planner, name in (("rrt", "gridnav RRT"), ("rrt-star", "gridnav RRT*"))},
-                 docs_dir / "performance_planning_scaling.png")
+    plot_scaling(scaling_times, docs_dir / "performance_planning_scaling.png")
 
     headline = {"planning": {"canonical": canon_headline, "movingai": {**first_headline, **anytime_headline}}}
     c, m = canon_headline, headline["planning"]["movingai"]
@@ -351,13 +321,13 @@ def run_planning_benchmarks(bench_exe: Path, docs_dir: Path,
         key = f"{b:g}s"
         targets.append(TargetCheck(
             f"canonical, gap after {b:g} s: gridnav RRT* <= 1/2 OMPL RRTstar",
-            f"{pct(c[f'rrt_star_gap_{key}'])} vs {pct(c[f'ompl_rrtstar_gap_{key}'])} "
-            f"({fmt(c[f'ompl_rrtstar_gap_{key}'] / c[f'rrt_star_gap_{key}'])}x smaller)",
+            f"{format_percent(c[f'rrt_star_gap_{key}'])} vs {format_percent(c[f'ompl_rrtstar_gap_{key}'])} "
+            f"({format_number(c[f'ompl_rrtstar_gap_{key}'] / c[f'rrt_star_gap_{key}'])}x smaller)",
             c[f"rrt_star_gap_{key}"] <= 0.5 * c[f"ompl_rrtstar_gap_{key}"]))
     targets.append(TargetCheck(
         "MovingAI: gridnav RRT's time to first solution <= 1/3 OMPL RRT's",
-        f"{fmt(m['rrt_first_solution_vs_ompl'])}x faster (geometric mean over the queries; "
-        f"least {fmt(m['rrt_first_solution_vs_ompl_min'])}x)",
+        f"{format_number(m['rrt_first_solution_vs_ompl'])}x faster (geometric mean over the queries; "
+        f"least {format_number(m['rrt_first_solution_vs_ompl_min'])}x)",
         m["rrt_first_solution_vs_ompl"] >= 3.0,
         "both RRTs query OMPL's GNAT, which dominates an iteration; see the breakdown in Planning"))
     targets.append(TargetCheck(
@@ -382,13 +352,15 @@ path). Every returned path was checked with gridnav's directed exact check: all 
 
 The optimum is the shortest path of straight segments that gridnav's exact check accepts, from A*
 on the visibility graph of the blocked cells' convex corners (`cpp/src/any_angle_optimum.cpp`).
-On the canonical problem it equals `gridnav.shortest_path`'s; on the MovingAI maps it lies below the
-`.scen` files' 8-connected optimum, as an any-angle path may.
+On the canonical problem it equals the path around the square worked out by hand; on the MovingAI
+maps it lies below the `.scen` files' 8-connected optimum, as an any-angle path may.
 
-{optimum_table([canon] + first, canonical_python)}
+{optimum_table([canon] + first, canonical_by_hand)}
+
 ### Canonical problem (step 25, goal radius 10)
 
 {canon_table}
+
 "vs gridnav": median time to first solution over gridnav RRT's (RRT, RRTConnect) or gridnav RRT*'s
 (the RRT* family). ![gap to the optimum against time](performance_planning_convergence.png)
 
@@ -400,6 +372,7 @@ Both RRTs find nearest vertices with OMPL's GNAT, so the comparison is of the pl
 their nearest-neighbour structure.
 
 {first_table}
+
 ![time to first solution](performance_planning_first_solution.png)
 
 Where the ratio comes from, as two factors that multiply to it: the iterations each planner needs (gridnav draws samples from the free cells only, OMPL's RRT
@@ -408,9 +381,11 @@ iteration on the same structure (an iteration whose edge is blocked adds no vert
 so a planner with many blocked edges has cheaper iterations).
 
 {ratio_breakdown(first)}
+
 ### MovingAI maps: the RRT* family after {MOVINGAI_BUDGET:g} s (the longest query of each map)
 
 {anytime_table}
+
 ### Nearest neighbours (OMPL's structures, as gridnav's planner uses them)
 
 `gridnav_plan_bench nearest`: {NEAREST_QUERIES:,} nearest and radius queries ({NEAREST_LINEAR_QUERIES} for the linear
@@ -419,13 +394,15 @@ radius is RRT*'s neighbourhood radius on the canonical map at that size. "neares
 answers at the true nearest distance (SqrtApprox is approximate by design).
 
 {nearest_section(nearest)}
+
 ![nearest-neighbour query time](performance_planning_nearest.png)
 
 ### Planner scaling (canonical problem, fixed iterations, {SCALING_SEEDS} seeds, medians)
 
 {markdown_table(["planner", *(f"{n:,} it. (ms)" for n in scaling_iterations), "slope of log time vs log iterations"],
-                [[name, *(fmt(1e3 * t) for t in fits[planner][1]), f"{fits[planner][2]:.2f}"]
-                 for planner, name in (("rrt", "gridnav RRT"), ("rrt-star", "gridnav RRT*"))])}
+                [[name, *(format_number(1e3 * t) for t in times), f"{power_law_fit(sizes, times)[0]:.2f}"]
+                 for name, (sizes, times) in scaling_times.items()])}
+
 ![time against iterations](performance_planning_scaling.png)
 
 RRT* connects each new vertex within min(gamma sqrt(log n / n), step) (Karaman & Frazzoli's radius,
@@ -433,7 +410,7 @@ capped by the step); on the canonical map that radius is {radius_note}, so while
 it is capped the neighbourhoods fill up as the tree densifies and the time per iteration grows with
 n: hence a slope above 1 for RRT* over this range. RRT's per-iteration cost stays nearly constant.
 """
-    return md, headline, targets
+    return Section(md, headline, targets)
 
 
 def main() -> int:
@@ -446,9 +423,11 @@ def main() -> int:
         print(f"planning_bench.py: {args.bench_exe} not found (build with -DGRIDNAV_BUILD_BENCHMARKS=ON)",
               file=sys.stderr)
         return 2
-    md, _, targets = run_planning_benchmarks(args.bench_exe, args.docs_dir, quick=args.quick)
-    print(md)
-    for t in targets:
+    ctx = Context(bench_exe=ROOT / "build" / "bench" / "gridnav_bench", plan_bench_exe=args.bench_exe,
+                  python=Path(sys.executable), out_dir=args.docs_dir, repetitions=1, quick=args.quick)
+    section = planning(ctx)
+    print(section.markdown)
+    for t in section.targets:
         print(f"  {'met   ' if t.met else 'MISSED'} {t.target}: {t.measured}")
     return 0
 

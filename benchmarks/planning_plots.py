@@ -7,21 +7,24 @@ import math
 from pathlib import Path
 from typing import Any
 
-import matplotlib
+from bench_statistics import power_law_fit
+from figure_files import save_figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402  (after figure_files, which picks the file backend)
 import numpy as np  # noqa: E402
 
-from gridnav.atomic_files import atomic_write  # noqa: E402
+DPI = 110
 
 
-def _save(fig: Any, path: Path) -> Path:
-    fig.tight_layout()
-    with atomic_write(path, "wb") as f:
-        fig.savefig(f, format="png", dpi=110)
-    plt.close(fig)
-    return path
+def _log_log_axes(ax: Any, xlabel: str, ylabel: str, title: str = "") -> None:
+    """Both axes logarithmic and labelled, with a light grid at the decades and between them."""
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title)
+    ax.grid(True, which="both", alpha=0.3)
 
 
 def plot_convergence(curves: dict[str, tuple[list[float], list[float]]], budgets: tuple[float, ...],
@@ -34,14 +37,10 @@ def plot_convergence(curves: dict[str, tuple[list[float], list[float]]], budgets
             ax.plot(*zip(*finite), label=label)
     for b in budgets:
         ax.axvline(b, color="grey", linestyle=":", linewidth=1)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("median gap to the optimum (%)")
-    ax.set_title("Canonical problem: the RRT* family, median over the seeds")
-    ax.grid(True, which="both", alpha=0.3)
+    _log_log_axes(ax, "time (s)", "median gap to the optimum (%)",
+                  "Canonical problem: the RRT* family, median over the seeds")
     ax.legend()
-    return _save(fig, path)
+    return save_figure(fig, path, DPI)
 
 
 def plot_first_solutions(problems: list[tuple[str, dict[str, list[float]]]], path: Path) -> Path:
@@ -64,7 +63,7 @@ def plot_first_solutions(problems: list[tuple[str, dict[str, list[float]]]], pat
     ax.set_ylabel("time to first solution (s)")
     ax.grid(True, axis="y", which="both", alpha=0.3)
     ax.legend()
-    return _save(fig, path)
+    return save_figure(fig, path, DPI)
 
 
 def plot_nearest(lines: list[dict[str, Any]], path: Path) -> Path:
@@ -78,27 +77,18 @@ def plot_nearest(lines: list[dict[str, Any]], path: Path) -> Path:
         ax.plot(sizes, [1e6 * r["nearest_s"] for r in rows], "o-", color=c, label=f"{structure}: nearest")
         ax.plot(sizes, [1e6 * r["near_s"] for r in rows], "s--", color=c, label=f"{structure}: radius query")
         ax.plot(sizes, [1e6 * r["insert_s"] for r in rows], "^:", color=c, label=f"{structure}: insert")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("points in the structure")
-    ax.set_ylabel("time per operation (us)")
-    ax.grid(True, which="both", alpha=0.3)
+    _log_log_axes(ax, "points in the structure", "time per operation (us)")
     ax.legend(fontsize="small", ncol=3)
-    return _save(fig, path)
+    return save_figure(fig, path, DPI)
 
 
-def plot_scaling(fits: dict[str, tuple[list[int], list[float], float]], path: Path) -> Path:
+def plot_scaling(medians: dict[str, tuple[list[int], list[float]]], path: Path) -> Path:
     """Median plan() time against iterations (log-log) with the fitted power law of each planner."""
     fig, ax = plt.subplots(figsize=(7, 4.2))
-    for label, (sizes, times, slope) in fits.items():
+    for label, (sizes, times) in medians.items():
+        slope, intercept = power_law_fit(sizes, times)
         line = ax.plot(sizes, times, "o", label=f"{label}: slope {slope:.2f}")[0]
-        coefficients = np.polyfit(np.log10(sizes), np.log10(times), 1)
-        ax.plot(sizes, 10 ** np.polyval(coefficients, np.log10(sizes)), "-", color=line.get_color(), alpha=0.6)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("iterations")
-    ax.set_ylabel("plan() time (s)")
-    ax.set_title("Canonical problem, running past the first solution")
-    ax.grid(True, which="both", alpha=0.3)
+        ax.plot(sizes, 10**intercept * np.asarray(sizes, dtype=float) ** slope, "-", color=line.get_color(), alpha=0.6)
+    _log_log_axes(ax, "iterations", "plan() time (s)", "Canonical problem, running past the first solution")
     ax.legend()
-    return _save(fig, path)
+    return save_figure(fig, path, DPI)

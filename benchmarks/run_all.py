@@ -1,9 +1,9 @@
 """`make bench`: run gridnav's benchmarks and write docs/performance.md, docs/performance.json and the
 figures (docs/performance_*.png).
 
-Each section is a function `section(ctx: Context) -> Section` listed in SECTIONS. Its markdown goes
-into performance.md in order; its nested `data` is merged into performance.json, so that a section
-adds or replaces its own keys and leaves everyone else's (from an earlier run) in place.
+Each section is a function `section(ctx: Context) -> Section` (section_protocol.py) listed in SECTIONS.
+Its markdown goes into performance.md in order; its nested `data` is merged into performance.json, so
+that a section adds or replaces its own keys and leaves everyone else's (from an earlier run) in place.
 
 Usage: python benchmarks/run_all.py [--bench-exe build/bench/gridnav_bench] [--python PY]
                                     [--out-dir docs] [--repetitions 3] [--quick]
@@ -17,32 +17,38 @@ import json
 import sys
 import time
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from bench_tools import Context, Section, TargetCheck, bench, deep_merge, machine_description, markdown_table  # noqa: E402
+from bench_commands import run_bench  # noqa: E402
+from machine import machine_description  # noqa: E402
 from mapping_section import mapping_throughput  # noqa: E402
-from planning_bench import run_planning_benchmarks  # noqa: E402
+from planning_bench import planning  # noqa: E402
+from report_format import markdown_table  # noqa: E402
 from scaling_section import scaling  # noqa: E402
+from section_protocol import Context, SectionFunction, TargetCheck  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 
-
-
-def planning(ctx: Context) -> Section:
-    """gridnav's RRT / RRT* beside OMPL's planners, OMPL's nearest-neighbour structures, planner scaling."""
-    markdown, data, targets = run_planning_benchmarks(ctx.plan_bench_exe, ctx.out_dir, ctx.quick)
-    return Section(markdown, data, targets)
-
-
 # In the order of performance.md.
-SECTIONS: list[Callable[[Context], Section]] = [mapping_throughput, scaling, planning]
+SECTIONS: list[SectionFunction] = [mapping_throughput, scaling, planning]
+
+
+def deep_merge(into: dict[str, Any], new: dict[str, Any]) -> dict[str, Any]:
+    """Merge nested dicts: keys of `new` replace or extend those of `into`, others stay."""
+    for key, value in new.items():
+        if isinstance(value, dict) and isinstance(into.get(key), dict):
+            deep_merge(into[key], value)
+        else:
+            into[key] = value
+    return into
 
 
 def _targets_markdown(targets: list[TargetCheck]) -> str:
     rows = [[t.target, t.measured, "met" if t.met else "**missed**", t.note] for t in targets]
-    return "## Targets (issue 4)\n\n" + markdown_table(["target", "measured", "", "note"], rows) + "\n"
+    return ("## Targets\n\nThe project's performance targets, each measured in this run.\n\n"
+            + markdown_table(["target", "measured", "", "note"], rows) + "\n")
 
 
 def main() -> int:
@@ -65,7 +71,7 @@ def main() -> int:
                   log=lambda message: print(message, flush=True))
 
     started = time.monotonic()
-    compiler = bench(ctx, "machine")[0]["compiler"]
+    compiler = run_bench(ctx.bench_exe, "machine")[0]["compiler"]
     machine = machine_description(compiler)
     date = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
     sections = [section(ctx) for section in SECTIONS]

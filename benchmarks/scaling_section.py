@@ -1,6 +1,6 @@
-"""Scaling, the assignment's complexity question measured: the time of ray casting (the traversal
-floor) and of updates (per-scan and per-beam insertion) against the number of beams, the range and the
-map size, each with the other two fixed. Log-log plots with slopes fitted by least squares.
+"""Scaling, the complexity that docs/analysis.md predicts, measured: the time of ray casting (the
+traversal floor) and of updates (per-scan and per-beam insertion) against the number of beams, the
+range and the map size, each with the other two fixed. Log-log plots with slopes fitted by least squares.
 
 The world is empty, so that every beam runs its full range and the cells a scan visits are exactly
 proportional to beams x range: what is measured is then the cost of the work, not how far beams get
@@ -10,14 +10,14 @@ from __future__ import annotations
 
 from typing import Any
 
-import matplotlib
+from bench_commands import run_bench
+from bench_statistics import power_law_fit
+from figure_files import save_figure
+from report_format import markdown_table
+from section_protocol import Context, Section
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402  (after figure_files, which picks the file backend)
 from matplotlib.ticker import FuncFormatter, NullFormatter  # noqa: E402
-import numpy as np  # noqa: E402
-
-from bench_tools import Context, Section, bench, markdown_table  # noqa: E402
 
 # Each axis: the values swept and the fixed parameters (gridnav_bench options).
 AXES: dict[str, dict[str, Any]] = {
@@ -40,7 +40,7 @@ def _repetitions(ctx: Context) -> int:
 
 def _slope(x: list[float], y: list[float]) -> float:
     """Least-squares slope of log y against log x."""
-    return float(np.polyfit(np.log(x), np.log(y), 1)[0])
+    return power_law_fit(x, y)[0]
 
 
 def _upper_slope(x: list[float], y: list[float]) -> float:
@@ -54,8 +54,8 @@ def scaling(ctx: Context) -> Section:
     measured: dict[str, list[dict[str, Any]]] = {}
     for axis, spec in AXES.items():
         values = spec["values"][:3] if ctx.quick else spec["values"]
-        measured[axis] = bench(ctx, "scaling", axis=axis, values=",".join(str(v) for v in values), empty=True,
-                               scans=20 if ctx.quick else SCANS, repetitions=_repetitions(ctx), **spec["fixed"])
+        measured[axis] = run_bench(ctx.bench_exe, "scaling", axis=axis, values=values, empty=True,
+                                   scans=20 if ctx.quick else SCANS, repetitions=_repetitions(ctx), **spec["fixed"])
         ctx.log(f"  {axis} done")
 
     figure = ctx.out_dir / "performance_scaling.png"
@@ -81,9 +81,7 @@ def scaling(ctx: Context) -> Section:
         ax.grid(which="both", alpha=0.3)
         ax.legend(fontsize=7)
     fig.suptitle(f"Scaling of ray casting and updates ({SCANS if not ctx.quick else 20} scans per point, log-log)")
-    fig.tight_layout()
-    fig.savefig(figure, dpi=120)
-    plt.close(fig)
+    save_figure(fig, figure, dpi=120)
 
     parts = [
         "## Scaling\n",
