@@ -1,6 +1,6 @@
-// Bindings of the planner (RRT / RRT*), the edge check and the distance transform. The planner's
-// options have no defaults here and no checks of their own: the Python package owns the defaults, the
-// core's validate() the checks.
+// Bindings of the planner (RRT / RRT*), the any-angle optimum, the edge check and the distance
+// transform. The planner's options have no defaults here and no checks of their own: the Python
+// package owns the defaults, the core's validate() the checks.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -11,6 +11,7 @@
 
 #include "array_checks.hpp"
 #include "bindings.hpp"
+#include "gridnav/any_angle_optimum.hpp"
 #include "gridnav/distance_transform.hpp"
 #include "gridnav/rrt_planner.hpp"
 #include "gridnav/segment_check.hpp"
@@ -213,6 +214,34 @@ void bind_planning(py::module_& m) {
         .def_property_readonly("robot_radius", [](const RrtPlanner& p) { return p.options().robot_radius; },
                                "The radius the obstacles were inflated by.")
         .def_property_readonly("seed", [](const RrtPlanner& p) { return p.options().seed; }, "The generator's seed.");
+
+    py::class_<AnyAngleOptimum>(m, "AnyAngleOptimum",
+                                "The shortest path of straight segments that segment_is_free accepts, from\n"
+                                "any_angle_optimum: what RRT* converges to on the grid.")
+        .def_readonly("length", &AnyAngleOptimum::length, "The path's length (world units); inf when unreachable.")
+        .def_property_readonly("path", [](const AnyAngleOptimum& a) { return points_array(a.path); },
+                               "float64 (K, 2): the start, the corners bent at, the goal; (0, 2) when unreachable.")
+        .def_readonly("corners", &AnyAngleOptimum::corners,
+                      "The convex corners of the blocked cells: the graph's vertices besides start and goal.")
+        .def_readonly("segment_checks", &AnyAngleOptimum::segment_checks, "The exact segment checks A* needed.")
+        .def("__repr__", [](const AnyAngleOptimum& a) {
+            return "AnyAngleOptimum(length=" + float_repr(a.length) + ", path_points=" + std::to_string(a.path.rows()) +
+                   ", corners=" + std::to_string(a.corners) + ")";
+        });
+
+    m.def("any_angle_optimum",
+          [](const OccupancyGrid& grid, py::handle start, py::handle goal) {
+              const Vector2 s = point2(start, "any_angle_optimum", "start");
+              const Vector2 g = point2(goal, "any_angle_optimum", "goal");
+              py::gil_scoped_release release;
+              return any_angle_optimum(grid, s, g);
+          },
+          py::arg("grid"), py::arg("start"), py::arg("goal"),
+          "The shortest path from start to goal ((x, y), world units) made of straight segments that\n"
+          "segment_is_free accepts in the direction travelled: A* on the visibility graph of the blocked\n"
+          "cells' convex corners (cells outside the grid count as blocked), each nudged 1e-6 cells into\n"
+          "the free cell that sees it. The optimum that RRT* converges to. Raises ValueError for a start\n"
+          "or goal that is non-finite, outside the grid or on an occupied cell.");
 
     m.def("segment_is_free",
           [](const OccupancyGrid& grid, py::handle start, py::handle end) {

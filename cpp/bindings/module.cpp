@@ -4,8 +4,9 @@
 #include "bindings.hpp"
 
 PYBIND11_MODULE(_core, m) {
-    m.doc() = "gridnav's C++ core: log-odds grids, exact ray casting, scan insertion and planning.";
+    m.doc() = "gridnav's C++ core: log-odds grids, exact ray casting, scan insertion, planning and map files.";
     gridnav::bindings::bind_grid(m);
     gridnav::bindings::bind_mapping(m);
     gridnav::bindings::bind_planning(m);
+    gridnav::bindings::bind_files(m);
 }
