@@ -22,8 +22,8 @@ constexpr NamedVariant kVariants[] = {{Variant::Setup, "setup"},          {Varia
                                       {Variant::PerScan, "per_scan"},     {Variant::PerBeam, "per_beam"},
                                       {Variant::OctomapCloud, "octomap_cloud"}, {Variant::OctomapRay, "octomap_ray"}};
 
-// The probabilities whose float log-odds are the canonical +0.9 / -0.7 (DEPENDENCY_NOTES.md), so
-// that OctoMap does the same arithmetic.
+// The probabilities whose float log-odds are the canonical +0.9 / -0.7 (docs/conventions.md, "What
+// one scan updates"), so that OctoMap does the same arithmetic.
 void configure(octomap::OcTree& tree) {
     tree.setProbHit(0.71094950262500389);
     tree.setProbMiss(0.33181222783183389);
