@@ -44,8 +44,17 @@ public:
     const ob::State* best_goal_state() const { return this->bestGoalMotion_ ? this->bestGoalMotion_->state : nullptr; }
 };
 
-using ObservedRrtStar = BestGoalVisible<og::RRTstar>;
-using ObservedInformedRrtStar = BestGoalVisible<og::InformedRRTstar>;
+// One of OMPL's RRT* family with gridnav's steer distance and goal bias; `best_goal_state` is set to
+// read the planner's best goal vertex.
+template <class Planner>
+ob::PlannerPtr make_anytime_planner(const ob::SpaceInformationPtr& si, double step,
+                                    std::function<const ob::State*()>& best_goal_state) {
+    auto planner = std::make_shared<BestGoalVisible<Planner>>(si);
+    planner->setRange(step);
+    planner->setGoalBias(0.05);
+    best_goal_state = [planner]() { return planner->best_goal_state(); };
+    return planner;
+}
 
 }  // namespace
 
@@ -142,22 +151,12 @@ PlannerRun PlannerRunner::run_ompl(BenchPlanner planner, const RunLimits& limits
             p = connect;
             break;
         }
-        case BenchPlanner::OmplRrtStar: {
-            auto star = std::make_shared<ObservedRrtStar>(si_);
-            star->setRange(problem_.step);
-            star->setGoalBias(0.05);
-            best_goal_state = [star]() { return star->best_goal_state(); };
-            p = star;
+        case BenchPlanner::OmplRrtStar:
+            p = make_anytime_planner<og::RRTstar>(si_, problem_.step, best_goal_state);
             break;
-        }
-        default: {
-            auto informed = std::make_shared<ObservedInformedRrtStar>(si_);
-            informed->setRange(problem_.step);
-            informed->setGoalBias(0.05);
-            best_goal_state = [informed]() { return informed->best_goal_state(); };
-            p = informed;
+        default:
+            p = make_anytime_planner<og::InformedRRTstar>(si_, problem_.step, best_goal_state);
             break;
-        }
     }
     p->setProblemDefinition(pdef);
     p->setup();
