@@ -6,7 +6,8 @@
 // double. Where that can flip a decision (a ray passing within float error of a cell corner, an
 // endpoint within float error of a cell boundary or of max range), the traversal test counts the
 // differences and checks each one is such a near tie; the insertion tests keep their beams clear of
-// them so that every cell must agree.
+// them so that every cell must agree. One test puts endpoints exactly on cell boundaries, where the
+// two libraries' end-cell rules differ by design, and accounts for every cell that differs.
 #include <doctest/doctest.h>
 
 #include <octomap/OcTree.h>
@@ -15,12 +16,14 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "canonical_world.hpp"
 #include "gridnav/beam_fan.hpp"
+#include "gridnav/beam_walk.hpp"
 #include "gridnav/direction.hpp"
 #include "gridnav/log_odds_grid.hpp"
 #include "gridnav/occupancy_grid.hpp"
@@ -529,4 +532,105 @@ TEST_CASE("octomap cross-validation: repeated hits and misses saturate at the sa
         CHECK(grid.log_odds(face) == plane.tree().getClampingThresMinLog());
         CHECK(grid.log_odds(test::at(255, 300)) == plane.tree().getClampingThresMaxLog());
     }
+}
+
+// Endpoints exactly on a cell boundary: gridnav ends a beam in the cell it enters there (see
+// entered_cell in beam_walk.hpp); OctoMap in coordToKey's cell, the one with the larger index. The two
+// agree for a beam moving up the axis and differ, by design, by one cell for a beam moving down it:
+// OctoMap occupies the cell K = E + 1 the beam is in when it reaches the boundary (and frees the cells
+// before K), gridnav frees K and occupies E. So such a beam differs in exactly two cells. A beam moving
+// up the axis may differ in one: computeRayKeys stops when the distance to the next boundary exceeds
+// the ray's float length, and at an endpoint on a boundary those two are equal up to rounding, so it
+// may leave the last cell before E unfreed. Every other cell must agree.
+TEST_CASE("octomap cross-validation: endpoints on cell boundaries differ exactly where the rules do") {
+    // A corner of the canonical grid, for fresh maps per beam; same origin and resolution.
+    const GridGeometry g(320, 320, 1.0, 0.5, 0.5);
+    std::mt19937_64 rng(2718);
+    std::uniform_int_distribution<int> axis_coin(0, 1), reach(-40, 40);
+    int beams = 0, down = 0, up = 0, up_unfreed = 0, redrawn = 0;
+    long long cells_compared = 0, cells_differing = 0;
+    while (beams < 1500) {
+        const Vector2 o(lattice(rng, 60, 260), lattice(rng, 60, 260));
+        const int axis = axis_coin(rng);
+        const int k = static_cast<int>(std::floor(o[axis] - 0.5)) + reach(rng);  // boundary k lies at k + 0.5
+        Vector2 e;
+        e[axis] = k + 0.5;
+        e[1 - axis] = lattice(rng, o[1 - axis] - 40, o[1 - axis] + 40);
+        const double f = (e[1 - axis] + 0.5) - std::floor(e[1 - axis] + 0.5);
+        const Vector2 ray = e - o;
+        if (e[axis] == o[axis] || f < 1e-3 || f > 1 - 1e-3 || !away_from_boundaries(o, 2 * kLatticeStep) ||
+            closest_near_tie(g, o, ray, ray.norm()) < 10 * kNearTieRelative) {
+            ++redrawn;
+            continue;
+        }
+        REQUIRE(OctomapPlane::exact_in_float(o));
+        REQUIRE(OctomapPlane::exact_in_float(e));
+        const double q = axis == 0 ? g.grid_x(e.x()) : g.grid_y(e.y());
+        REQUIRE(q == std::floor(q));  // exactly on the boundary, in the grid's arithmetic
+        ++beams;
+
+        OctomapPlane plane;
+        LogOddsGrid grid = plane.matching_grid(g);
+        Points2 ends(1, 2);
+        ends.row(0) = e.transpose();
+        ScanInserter(plane.matching_model(), InsertMode::PerBeam).insert_endpoints(grid, o, ends, 100.0);
+        plane.tree().insertRay(OctomapPlane::to_octomap(o), OctomapPlane::to_octomap(e), 100.0);
+
+        // Both maps as cell -> value; a cell absent from one holds the prior, 0, there.
+        std::map<long long, float> ref;
+        for (auto it = plane.tree().begin_leafs(), stop = plane.tree().end_leafs(); it != stop; ++it) {
+            const Cell c = plane.cell_of(it.getKey());
+            REQUIRE(plane.in_plane(it.getKey()));
+            REQUIRE(g.contains(c));
+            ref[g.linear_index(c)] = it->getLogOdds();
+        }
+        std::map<long long, std::pair<float, float>> differ;  // index -> (gridnav, octomap)
+        for (long long i = 0; i < g.cell_count(); ++i) {
+            const float mine = grid.data().data()[i];
+            const float theirs = ref.count(i) ? ref[i] : 0.0f;
+            cells_compared += grid.is_known_value(mine) || ref.count(i);
+            if (mine != theirs) differ[i] = {mine, theirs};
+        }
+        cells_differing += static_cast<long long>(differ.size());
+
+        const Cell end = entered_cell(g, o, e);
+        const Cell octomap_end = plane.cell_of(plane.tree().coordToKey(OctomapPlane::to_octomap(e)));
+        const bool moving_down = e[axis] < o[axis];
+        Cell step_back = end;  // the cell before E along the boundary's axis
+        (axis == 0 ? step_back.ix : step_back.iy) += moving_down ? 1 : -1;
+        const float l_free = plane.matching_model().l_free, l_occ = plane.matching_model().l_occ;
+        CAPTURE(o.x());
+        CAPTURE(o.y());
+        CAPTURE(e.x());
+        CAPTURE(e.y());
+        if (moving_down) {
+            ++down;
+            // OctoMap's end cell is the one the beam is in on reaching the boundary: the cell before E.
+            REQUIRE(octomap_end == step_back);
+            REQUIRE(differ.size() == 2);
+            const std::pair<float, float> at_k = differ[g.linear_index(step_back)], at_e = differ[g.linear_index(end)];
+            CHECK(at_k.first == l_free);
+            CHECK(at_k.second == l_occ);
+            CHECK(at_e.first == l_occ);
+            CHECK(at_e.second == 0.0f);
+        } else {
+            ++up;
+            REQUIRE(octomap_end == end);
+            REQUIRE(differ.size() <= 1);
+            if (!differ.empty()) {
+                ++up_unfreed;
+                const auto& [index, values] = *differ.begin();
+                CHECK(index == g.linear_index(step_back));
+                CHECK(values.first == l_free);
+                CHECK(values.second == 0.0f);
+            }
+        }
+    }
+    MESSAGE("boundary endpoints vs insertRay: " << beams << " beams (" << redrawn << " redrawn), " << cells_compared
+            << " cells compared, " << cells_differing << " differ: 2 for each of the " << down
+            << " beams moving down the boundary's axis (the rules differ by design), 1 for " << up_unfreed << " of the "
+            << up << " moving up (OctoMap's float length test left the last cell before E unfreed)");
+    CHECK(cells_differing == 2LL * down + up_unfreed);
+    CHECK(down > 500);
+    CHECK(up > 500);
 }
