@@ -10,6 +10,9 @@ PY     := $(VENV)/bin/python
 JOBS   ?= 2
 APT_PACKAGES := libeigen3-dev liboctomap-dev libompl-dev doctest-dev
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+# pybind11 builds against the headers of the Python it builds for; Debian ships them apart
+# (python3.X-dev, which python3-dev depends on).
+export PYTHON_HEADERS_CHECK := import os, sys, sysconfig; sys.exit(not os.path.exists(os.path.join(sysconfig.get_paths()["include"], "Python.h")))
 
 .PHONY: run test bench deps cpp-test py-test stubs clean
 .DEFAULT_GOAL := run
@@ -25,6 +28,8 @@ deps: build/.apt-done
 build/.apt-done:
 	@missing=""; for p in $(APT_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
 	if ! $(PYTHON) -c 'import ensurepip, venv' >/dev/null 2>&1; then missing="$$missing python3-venv"; fi; \
+	if ! $(PYTHON) -c "$$PYTHON_HEADERS_CHECK" >/dev/null 2>&1; then \
+	  missing="$$missing python$$($(PYTHON) -c 'import sys; print("%d.%d" % sys.version_info[:2])')-dev"; fi; \
 	if [ -n "$$missing" ]; then \
 	  echo "installing Debian packages:$$missing"; \
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \

@@ -141,7 +141,7 @@ def test_faces_appear_step_by_step(canonical_run):
 
 
 def test_per_beam_mode_counts_every_beam(canonical):
-    run = gridnav.run_mapping(canonical.with_mode("per-beam"))
+    run = gridnav.run_mapping(canonical.with_mapping(mode="per-beam"))
     # All 13 beams start in the robot's cell: 13 free updates in float32.
     want = np.float32(0)
     for _ in range(13):

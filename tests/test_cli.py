@@ -5,8 +5,11 @@ import sys
 
 import numpy as np
 import pytest
+from importlib import resources
 
+import gridnav
 from gridnav.cli import main
+from gridnav.sources.sensor import sensor_model
 
 
 @pytest.fixture(scope="module")
@@ -72,22 +75,16 @@ def test_bad_scenario_files(tmp_path, capsys):
 
 
 def test_scenario_with_probability_model(tmp_path):
-    from gridnav import load_scenario
-
-    text = (load_scenario().source and None) or ""
-    from importlib import resources
-
     text = resources.files("gridnav").joinpath("data", "canonical.toml").read_text()
     text = text.replace("l_occ = 0.9\nl_free = -0.7", "p_hit_given_occupied = 0.8\np_hit_given_free = 0.3")
     path = tmp_path / "prob.toml"
     path.write_text(text)
-    s = load_scenario(path)
-    assert s.l_occ == pytest.approx(np.log(0.8 / 0.3), rel=1e-6)
-    assert s.l_free == pytest.approx(-np.log(0.7 / 0.2), rel=1e-6)
-    text = text.replace("[210, 300, 90]", "[300, 300, 90]")
-    path.write_text(text)
+    model = sensor_model(gridnav.load_scenario(path).sensor_model)
+    assert model.l_occ == pytest.approx(np.log(0.8 / 0.3), rel=1e-6)
+    assert model.l_free == pytest.approx(-np.log(0.7 / 0.2), rel=1e-6)
+    path.write_text(text.replace("[210, 300, 90]", "[300, 300, 90]"))
     with pytest.raises(ValueError, match=r"mapping.poses\[0\].*occupied"):
-        load_scenario(path)
+        gridnav.check_scenario(gridnav.load_scenario(path))
 
 
 def test_python_dash_m(tmp_path):

@@ -38,7 +38,6 @@ def test_canonical_planning_table(canonical):
     p = canonical.planning
     assert (p.start, p.goal, p.goal_radius, p.planner, p.on) == ((70.0, 422.0), (658.0, 435.0), 10.0, "rrt", "world")
     assert p.keep_running is None and p.robot_radius == 0.0 and p.unknown == "free"
-    assert "planning" not in canonical.sections
 
 
 def test_plan_writes_picture_and_json(tmp_path, canonical):
@@ -49,7 +48,7 @@ def test_plan_writes_picture_and_json(tmp_path, canonical):
     assert doc["status"] == "solved" and doc["planner"] == "rrt" and doc["seed"] == 7
     path = np.array(doc["path"])
     assert path.shape[1] == 2 and tuple(path[0]) == (70, 422) and tuple(path[-1]) == (658, 435)
-    assert path_is_collision_free(path, canonical.world().cells, (0.5, 0.5), 1.0)
+    assert path_is_collision_free(path, gridnav.build_world(canonical.world).cells, (0.5, 0.5), 1.0)
     assert doc["path_length"] == pytest.approx(np.hypot(*np.diff(path, axis=0).T).sum(), rel=1e-12)
     assert doc["path_length"] >= math.dist((70, 422), (658, 435))
     assert doc["tree_size"] >= 2 and doc["iterations"] >= 1 and doc["time_to_first_solution_s"] >= 0
@@ -62,7 +61,7 @@ def test_plan_writes_picture_and_json(tmp_path, canonical):
 
 def test_plan_rrt_star_with_options(tmp_path):
     out = tmp_path / "star"
-    args = ["plan", "--out", str(out), "--planner", "rrt-star", "--iterations", "3000", "--seed", "3",
+    args = ["plan", "--out", str(out), "--planner", "rrt-star", "--max-iterations", "3000", "--seed", "3",
             "--step", "30", "--goal-radius", "15", "--goal-bias", "0.1", "--time-limit", "60", "--nearest", "linear"]
     assert main(args) == 0
     doc = read_plan(out)
@@ -90,23 +89,23 @@ def test_enclosed_goal_exits_1_with_no_path(tmp_path):
                     for a, b, c, d in boxes)
     scenario = scenario_file(tmp_path, "\n[sensor]", walls + "\n[sensor]")
     out = tmp_path / "enclosed"
-    assert main(["plan", "--scenario", str(scenario), "--out", str(out), "--iterations", "1000"]) == 1
+    assert main(["plan", "--scenario", str(scenario), "--out", str(out), "--max-iterations", "1000"]) == 1
     doc = read_plan(out)
     assert doc["status"] == "no_path" and doc["path"] == [] and doc["path_length"] is None
     assert doc["iterations"] == 1000 and doc["time_to_first_solution_s"] is None
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--step", "0"], "step"),
-    (["--goal-bias", "2"], "goal_bias"),
-    (["--goal-radius", "-1"], "goal_radius"),
-    (["--iterations", "0"], "iterations"),
-    (["--time-limit", "0"], "time_limit"),
-    (["--robot-radius", "-2"], "robot_radius"),
-    (["--seed", "-4"], "seed"),
+    (["--step", "0"], "--step must be > 0, got 0"),
+    (["--goal-bias", "2"], "--goal-bias must be <= 1, got 2"),
+    (["--goal-radius", "-1"], "--goal-radius must be >= 0"),
+    (["--max-iterations", "0"], "--max-iterations must be >= 1, got 0"),
+    (["--time-limit", "0"], "--time-limit must be > 0"),
+    (["--robot-radius", "-2"], "--robot-radius must be >= 0"),
+    (["--seed", "-4"], "--seed must be >= 0, got -4"),
     (["--start", "300,300"], "start .*occupied"),
     (["--goal", "5000,1"], "goal .*outside"),
-    (["--start", "nan,3"], "start must be finite"),
+    (["--start", "nan,3"], "--start must be a finite number, got nan"),
     (["--start", "1,2,3"], "X,Y"),
     (["--robot-radius", "170"], "goal .*robot_radius"),
     (["--on", "map", "--unknown", "occupied"], "unknown cells occupied"),
@@ -125,14 +124,14 @@ def test_bad_plan_arguments_exit_2(tmp_path, capsys, args, message):
     ("step = 25.0", "step = 0", r"planning\.step"),
     ('planner = "rrt" ', 'planner = "prm" ', r"planning\.planner"),
     ("start = [70, 422]", "start = [300, 300]", r"planning\.start.*occupied"),
-    ("start = [70, 422]", "start = [70]", r"planning\.start must be \[x, y\]"),
+    ("start = [70, 422]", "start = [70]", r"planning\.start must be a list of 2 numbers, got \[70\]"),
     ("seed = 1", "seed = 1.5", r"planning\.seed"),
-    ("seed = 1", "seed = 1\ncolour = 3", "unknown key.*colour"),
+    ("seed = 1", "seed = 1\ncolour = 3", r"planning\.colour is not a known key"),
     ('unknown = "free"', 'unknown = "maybe"', r"planning\.unknown"),
 ])
 def test_bad_planning_tables(tmp_path, old, new, message):
     with pytest.raises(ValueError, match=message):
-        gridnav.load_scenario(scenario_file(tmp_path, old, new))
+        gridnav.check_scenario(gridnav.load_scenario(scenario_file(tmp_path, old, new)))
 
 
 def test_scenario_without_planning(tmp_path, capsys):
@@ -145,7 +144,7 @@ def test_scenario_without_planning(tmp_path, capsys):
 
 
 def test_run_maps_then_plans_with_both(tmp_path, capsys):
-    scenario = scenario_file(tmp_path, "iterations = 50000", "iterations = 3000")
+    scenario = scenario_file(tmp_path, "max_iterations = 50000", "max_iterations = 3000")
     out = tmp_path / "run"
     assert main(["run", "--scenario", str(scenario), "--out", str(out)]) == 0
     for name in ("map_step_10.png", "plan_rrt.png", "plan_rrt_star.png", "plan_rrt_star_convergence.png"):

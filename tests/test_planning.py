@@ -21,7 +21,7 @@ FAST = dict(time_limit=math.inf)  # the iteration budget decides, so results are
 
 @pytest.fixture(scope="module")
 def world(canonical):
-    return canonical.world()
+    return gridnav.build_world(canonical.world)
 
 
 def check_path(result, cells, start=START, goal=GOAL, step=25.0, goal_radius=10.0):
@@ -58,9 +58,11 @@ def check_tree(result):
 
 def test_the_optimum_is_617_49():
     assert round(OPTIMUM, 2) == 617.49 and round(STRAIGHT, 2) == 588.14
-    length, vertices = gridnav.scenario_shortest_path(gridnav.load_scenario(), START, GOAL)
-    assert length == pytest.approx(OPTIMUM, rel=1e-12)
-    np.testing.assert_array_equal(vertices, [START, (249.5, 500.5), (500.5, 500.5), GOAL])
+    length, vertices = gridnav.shortest_path(gridnav.build_world(gridnav.load_scenario().world), START, GOAL)
+    # The core's search nudges each corner 1e-6 cells into the free side, so that the exact check
+    # accepts the grazing segments: at most that much longer per bend.
+    assert OPTIMUM <= length <= OPTIMUM + 2 * 1e-6 * 2
+    np.testing.assert_allclose(vertices, [START, (249.5, 500.5), (500.5, 500.5), GOAL], atol=1e-5)
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2, 3, 4])
@@ -243,8 +245,6 @@ def test_planning_on_the_map(canonical, canonical_run):
     run = gridnav.run_planning(canonical, spec, canonical_run.log_odds[-1])
     check_path(run.result, run.inflated)
     # What the planner saw: the mapped hits, nothing else (unknown cells count as free).
-    grid = canonical.new_grid()
-    grid.log_odds[...] = canonical_run.log_odds[-1]
     np.testing.assert_array_equal(run.occupied, (canonical_run.log_odds[-1] > 0).astype(np.uint8))
     with pytest.raises(ValueError, match="unknown cells occupied.*start"):
         gridnav.run_planning(canonical, canonical.with_planning(on="map", unknown="occupied").planning,

@@ -1,75 +1,96 @@
-"""gridnav: exact log-odds occupancy-grid mapping and RRT/RRT* planning with a C++17 core."""
+"""gridnav: exact log-odds occupancy-grid mapping and RRT/RRT* planning with a C++17 core.
+
+The layers, each a sub-package, with data flowing one way: ``config`` (the schema of scenarios and
+planner settings) -> ``sources`` (worlds and scans built from it) -> ``pipelines`` (whole batches to
+the C++ core, ``_core``) -> numpy arrays -> ``io`` (files) and ``viz`` (figures); ``cli`` drives them.
+"""
 
 from gridnav._core import (
     BeamFan,
     GridGeometry,
     InsertStats,
     LogOddsGrid,
+    MovingAIQuery,
     OccupancyGrid,
     PlannerResult,
-    RrtPlanner,
+    ScanInserter,
     SensorModel,
+    any_angle_optimum,
     cast_ray,
     default_rrt_star_gamma,
     direction_from_degrees,
     distance_transform,
     inflate_obstacles,
+    insert_endpoint_scans,
     insert_scan,
     insert_scan_endpoints,
     insert_scans,
     log_odds_to_probability,
-    plan,
     probability_to_log_odds,
+    read_movingai_map,
+    read_movingai_scenario,
     segment_is_free,
 )
-from gridnav.mapping_run import MappingRun, run_mapping
-from gridnav.planning_run import PlanningRun, planning_grid, run_planning
-from gridnav.scenario import (
-    PlanningSpec,
+from gridnav.config import (
+    ConfigError,
+    PlannerSettings,
+    PlanningConfig,
     Pose,
-    Rectangle,
     Scenario,
-    compass_to_angle,
     load_scenario,
-    parse_pose,
+    parse_scenario,
 )
-from gridnav.shortest_path import scenario_shortest_path, shortest_path
+from gridnav.pipelines.mapping import MappingRun, map_scans, run_mapping
+from gridnav.pipelines.planning import PlanningRun, RrtPlanner, plan, planning_grid, run_planning, shortest_path
+from gridnav.sources.scans import ScanBatch, compass_to_angle, simulated_scans
+from gridnav.sources.world import build_world, check_scenario
 
 __version__ = "0.1.0"
 
 __all__ = [
     "BeamFan",
+    "ConfigError",
     "GridGeometry",
     "InsertStats",
     "LogOddsGrid",
     "MappingRun",
+    "MovingAIQuery",
     "OccupancyGrid",
     "PlannerResult",
+    "PlannerSettings",
+    "PlanningConfig",
     "PlanningRun",
-    "PlanningSpec",
     "Pose",
-    "Rectangle",
     "RrtPlanner",
+    "ScanBatch",
+    "ScanInserter",
     "Scenario",
     "SensorModel",
+    "any_angle_optimum",
+    "build_world",
     "cast_ray",
+    "check_scenario",
     "compass_to_angle",
     "default_rrt_star_gamma",
     "direction_from_degrees",
     "distance_transform",
     "inflate_obstacles",
+    "insert_endpoint_scans",
     "insert_scan",
     "insert_scan_endpoints",
     "insert_scans",
     "load_scenario",
     "log_odds_to_probability",
-    "parse_pose",
+    "map_scans",
+    "parse_scenario",
     "plan",
     "planning_grid",
     "probability_to_log_odds",
+    "read_movingai_map",
+    "read_movingai_scenario",
     "run_mapping",
     "run_planning",
-    "scenario_shortest_path",
     "segment_is_free",
     "shortest_path",
+    "simulated_scans",
 ]

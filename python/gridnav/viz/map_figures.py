@@ -6,6 +6,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
+from matplotlib.patches import Rectangle
 
 from gridnav import _core
 
@@ -39,13 +40,12 @@ def plot_log_odds(ax: Axes, log_odds: np.ndarray, geometry: _core.GridGeometry,
     return ax
 
 
-def plot_outlines(ax: Axes, boxes: list[tuple[float, float, float, float]]) -> Axes:
-    """Dashed outlines of the ground-truth obstacles, boxes as (x0, y0, x1, y1) in world units."""
-    from matplotlib.patches import Rectangle
-
-    for x0, y0, x1, y1 in boxes:
-        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, edgecolor="tab:orange",
-                               linestyle="--", linewidth=0.8, zorder=2))
+def plot_outlines(ax: Axes, boxes, linewidth: float = 0.8, label: str | None = None, zorder: int = 2) -> Axes:
+    """Dashed outlines of the ground-truth obstacles, boxes (R, 4) as x0, y0, x1, y1 in world units;
+    ``label`` names the first one in a legend."""
+    for i, (x0, y0, x1, y1) in enumerate(np.asarray(boxes, dtype=np.float64).reshape(-1, 4)):  # a few boxes
+        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, edgecolor="tab:orange", linestyle="--",
+                               linewidth=linewidth, zorder=zorder, label=label if i == 0 else None))
     return ax
 
 
@@ -100,8 +100,8 @@ def map_step_figure(log_odds: np.ndarray, geometry: _core.GridGeometry, pose: np
 
 def steps_montage(log_odds: np.ndarray, geometry: _core.GridGeometry, poses: np.ndarray,
                   beam_ends: np.ndarray, zoom: tuple[float, float, float, float],
-                  outlines: list[tuple[float, float, float, float]] = ()) -> Figure:
-    """All steps side by side (zoomed), two rows."""
+                  outlines: list[tuple[float, float, float, float]] = (), steps=None) -> Figure:
+    """All steps side by side (zoomed), two rows; ``steps`` numbers them (default 1, 2, ...)."""
     n = len(poses)
     cols = (n + 1) // 2
     fig = Figure(figsize=(3.2 * cols, 7), dpi=110, layout="constrained")
@@ -116,7 +116,7 @@ def steps_montage(log_odds: np.ndarray, geometry: _core.GridGeometry, poses: np.
         ax.set_xlim(zoom[0], zoom[1])
         ax.set_ylim(zoom[3], zoom[2])
         x, y, h = poses[i]
-        ax.set_title(f"step {i + 1}: ({x:g}, {y:g}) {h:g}°", fontsize=9)
+        ax.set_title(f"step {i + 1 if steps is None else steps[i]}: ({x:g}, {y:g}) {h:g}°", fontsize=9)
         ax.set_xlabel("")
         ax.set_ylabel("")
     return fig

@@ -12,10 +12,10 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle, Rectangle
+from matplotlib.patches import Circle
 
 from gridnav import _core
-from gridnav.plotting import plot_occupancy
+from gridnav.viz.map_figures import plot_occupancy, plot_outlines
 
 # Grey level of cells that are free in the map but within the robot radius of an obstacle.
 INFLATED_GREY = 0.35
@@ -58,14 +58,6 @@ def plot_start_goal(ax: Axes, start: Sequence[float], goal: Sequence[float], goa
     return ax
 
 
-def plot_outlines(ax: Axes, boxes: np.ndarray, color: str = "tab:orange") -> Axes:
-    """Dashed outlines of boxes (R, 4) given as x0, y0, x1, y1 (e.g. the true obstacles over a map)."""
-    for i, (x0, y0, x1, y1) in enumerate(np.asarray(boxes, dtype=np.float64).reshape(-1, 4)):  # a few boxes
-        ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fill=False, linestyle="--", edgecolor=color,
-                               linewidth=1.2, zorder=3, label="true obstacle" if i == 0 else None))
-    return ax
-
-
 def plan_figure(occupied: np.ndarray, geometry: _core.GridGeometry, nodes: np.ndarray, parents: np.ndarray,
                 path: np.ndarray, start: Sequence[float], goal: Sequence[float], goal_radius: float,
                 title: str, inflated: np.ndarray | None = None, outlines: np.ndarray | None = None) -> Figure:
@@ -83,7 +75,7 @@ def plan_figure(occupied: np.ndarray, geometry: _core.GridGeometry, nodes: np.nd
     n = len(np.asarray(nodes).reshape(-1, 2))
     plot_tree(ax, nodes, parents, label=f"tree ({n} vertices)")
     if outlines is not None and len(outlines):
-        plot_outlines(ax, outlines)
+        plot_outlines(ax, outlines, linewidth=1.2, label="true obstacle", zorder=3)
     path = np.asarray(path, dtype=np.float64).reshape(-1, 2)
     if len(path):
         length = float(np.sum(np.hypot(*np.diff(path, axis=0).T)))

@@ -11,12 +11,11 @@ from typing import Any
 
 import numpy as np
 
-from gridnav.atomic_files import atomic_write
-from gridnav.mapping_files import save_figure
-from gridnav.plan_plots import convergence_figure, plan_figure
-from gridnav.planning_run import PlanningRun
-
-PLANNER_TITLES = {"rrt": "RRT", "rrt-star": "RRT*"}
+from gridnav.config import PLANNER_TITLES
+from gridnav.io.atomic import atomic_write
+from gridnav.io.mapping_files import save_figure
+from gridnav.pipelines.planning import PlanningRun
+from gridnav.viz.plan_figures import convergence_figure, plan_figure
 
 
 def _number(value: float | None) -> float | None:
@@ -46,7 +45,7 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
         "goal_radius": s.goal_radius,
         "step": s.step,
         "goal_bias": s.goal_bias,
-        "max_iterations": s.iterations,
+        "max_iterations": s.max_iterations,
         "time_limit_s": _number(s.time_limit),
         "keep_running": run.keep_running,
         "nearest": s.nearest,

@@ -1,0 +1,109 @@
+"""What every command shares: one-line messages, the scenario with the command line's changes, and
+options derived from the configuration's schema (names, types, choices, help and defaults)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import types
+import typing
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel
+
+from gridnav.config import Scenario, load_scenario
+
+
+def say(message: str) -> None:
+    print(f"gridnav: {message}", file=sys.stderr, flush=True)
+
+
+class OneLineParser(argparse.ArgumentParser):
+    """argparse, with a usage error as one line on stderr and exit code 2."""
+
+    def error(self, message: str) -> typing.NoReturn:
+        self.exit(2, f"gridnav: error: {self.prog}: {message}\n")
+
+
+def option_name(loc: Sequence[int | str]) -> str:
+    """The command-line spelling of a schema field: ('goal_bias',) -> --goal-bias."""
+    return "--" + str(loc[0]).replace("_", "-")
+
+
+def comma_numbers(text: str, form: str) -> list[float]:
+    """'X,Y' -> [x, y]: as many numbers as ``form`` has fields; argparse reports a bad one."""
+    parts = text.split(",")
+    try:
+        if len(parts) != form.count(",") + 1:
+            raise ValueError
+        return [float(p) for p in parts]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be {form.count(',') + 1} numbers {form}, got {text!r}") from None
+
+
+def points(form: str):
+    def parse(text: str) -> list[float]:
+        return comma_numbers(text, form)
+
+    parse.__name__ = form  # argparse names the type in its messages
+    return parse
+
+
+def add_common(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--scenario", type=Path, default=None,
+                        help="scenario TOML file (default: the canonical scenario)")
+    parser.add_argument("--out", type=Path, required=True, help="folder for the figures and data")
+
+
+def add_schema_options(parser: argparse.ArgumentParser, model: type[BaseModel], names: Iterable[str]) -> None:
+    """One option per schema field, defaulting to None (= the scenario's value, whose own default
+    is the schema's): the CLI, the files and the Python API share one set of defaults."""
+    for name in names:
+        field = model.model_fields[name]
+        kwargs: dict[str, Any] = {"default": None, "dest": name}
+        help_text = field.description or name.replace("_", " ")
+        if not field.is_required():
+            help_text += f" (schema default: {_shown(field.default)})"
+        annotation = _without_none(field.annotation)
+        if typing.get_origin(annotation) is typing.Literal:
+            kwargs["choices"] = list(typing.get_args(annotation))
+        elif annotation is bool:
+            kwargs["action"] = argparse.BooleanOptionalAction
+        elif typing.get_origin(annotation) is tuple:
+            form = {2: "X,Y", 3: "X,Y,HEADING"}[len(typing.get_args(annotation))]
+            kwargs["type"] = points(form)
+            kwargs["metavar"] = form
+        else:
+            kwargs["type"] = annotation
+        kwargs["help"] = help_text.replace("%", "%%")
+        parser.add_argument(option_name((name,)), **kwargs)
+
+
+def _without_none(annotation: Any) -> Any:
+    """The type inside Optional[...] and Annotated[...]."""
+    if typing.get_origin(annotation) is typing.Annotated:
+        return _without_none(typing.get_args(annotation)[0])
+    if typing.get_origin(annotation) in (typing.Union, types.UnionType):
+        rest = [a for a in typing.get_args(annotation) if a is not type(None)]
+        return _without_none(rest[0]) if len(rest) == 1 else annotation
+    return annotation
+
+
+def _shown(value: Any) -> str:
+    return "none" if value is None else (str(value).lower() if isinstance(value, bool) else f"{value}")
+
+
+def changes(args: argparse.Namespace, names: Iterable[str]) -> dict[str, Any]:
+    """The schema fields the command line sets."""
+    return {n: getattr(args, n) for n in names if getattr(args, n, None) is not None}
+
+
+def scenario_from(args: argparse.Namespace, mapping_options: Iterable[str] = ()) -> Scenario:
+    """The scenario of --scenario (or the canonical one) with the [mapping] keys the command line sets."""
+    scenario = load_scenario(args.scenario)
+    mapping = changes(args, mapping_options)
+    if mapping:
+        scenario = scenario.replaced_in("mapping", "command line", option_name, **mapping)
+    return scenario

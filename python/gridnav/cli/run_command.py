@@ -1,0 +1,40 @@
+"""``gridnav run``: everything on the scenario: mapping, then planning with RRT and with RRT*."""
+
+from __future__ import annotations
+
+import argparse
+
+from gridnav.cli.common import add_common, add_schema_options, option_name, say, scenario_from
+from gridnav.cli.map_command import map_scenario
+from gridnav.cli.plan_command import plan_scenario
+from gridnav.config import PLANNERS, MappingConfig
+from gridnav.sources.world import check_scenario
+
+RUN_OPTIONS = ("extra_pose",)
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("run", help="everything on the scenario: mapping, then planning with RRT and RRT*",
+                       description="Map the scenario (see `gridnav map`), then plan its query with each planner: "
+                                   "plan_rrt.png/.json, plan_rrt_star.png/.json and "
+                                   "plan_rrt_star_convergence.png.")
+    add_common(p)
+    add_schema_options(p, MappingConfig, RUN_OPTIONS)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    scenario = scenario_from(args, RUN_OPTIONS)
+    check_scenario(scenario)
+    mapping = map_scenario(scenario, args.out)
+    if scenario.planning is None:
+        say("plan: the scenario has no [planning] table: no planning")
+        return 0
+    code = 0
+    for planner in PLANNERS:
+        stem = "plan_" + planner.replace("-", "_")
+        with_planner = scenario.replaced_in("planning", "command line", option_name, planner=planner)
+        result = plan_scenario(with_planner, args.out, stem, mapping.grid.log_odds)
+        code = code or (0 if result.result.solved else 1)
+    say(f"plan: files in {args.out}/")
+    return code

@@ -1,0 +1,46 @@
+"""Configuration: the schema of scenarios and planner settings, with one set of defaults shared by
+the Python API, the CLI and scenario files. Pure data: this layer does not import the core."""
+
+from gridnav.config.choices import (
+    INSERT_MODES,
+    NEAREST_NEIGHBORS,
+    PLAN_ON,
+    PLANNER_TITLES,
+    PLANNERS,
+    UNKNOWN_POLICIES,
+)
+from gridnav.config.errors import ConfigError
+from gridnav.config.planner_settings import PlannerSettings, planner_settings
+from gridnav.config.scenario import (
+    MappingConfig,
+    PlanningConfig,
+    Pose,
+    Rectangle,
+    Scenario,
+    SensorConfig,
+    SensorModelConfig,
+    WorldConfig,
+)
+from gridnav.config.scenario_file import load_scenario, parse_scenario
+
+__all__ = [
+    "ConfigError",
+    "INSERT_MODES",
+    "MappingConfig",
+    "NEAREST_NEIGHBORS",
+    "PLANNERS",
+    "PLANNER_TITLES",
+    "PLAN_ON",
+    "PlannerSettings",
+    "PlanningConfig",
+    "Pose",
+    "Rectangle",
+    "Scenario",
+    "SensorConfig",
+    "SensorModelConfig",
+    "UNKNOWN_POLICIES",
+    "WorldConfig",
+    "load_scenario",
+    "parse_scenario",
+    "planner_settings",
+]

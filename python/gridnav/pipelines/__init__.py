@@ -1,0 +1,1 @@
+"""Pipelines: configuration and sources in, the core's batch calls, numpy arrays out."""

@@ -1,0 +1,118 @@
+"""Planning: a grid and a query to the core's planners, with the settings (and their defaults) of
+the configuration's schema."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from gridnav import _core
+from gridnav.config import PlannerSettings, PlanningConfig, Scenario, planner_settings
+from gridnav.sources.sensor import new_log_odds_grid
+from gridnav.sources.world import build_world, check_point_free, check_scenario
+
+
+class RrtPlanner(_core.RrtPlanner):
+    """RRT / RRT* on an OccupancyGrid: the core's planner with the defaults of PlannerSettings.
+
+    Options (keywords): planner, nearest, step, goal_bias, goal_radius, max_iterations, time_limit,
+    keep_running, gamma, robot_radius, seed (see ``gridnav.PlannerSettings``). An unknown option
+    raises TypeError, a bad value ValueError naming it.
+    """
+
+    def __init__(self, grid: _core.OccupancyGrid, settings: PlannerSettings | None = None, **options: Any) -> None:
+        if settings is not None and options:
+            raise TypeError("RrtPlanner: give either settings or options, not both")
+        settings = settings if settings is not None else planner_settings(options, "RrtPlanner")
+        super().__init__(grid, **settings.core_options())
+
+
+def plan(grid: _core.OccupancyGrid, start, goal, **options: Any) -> _core.PlannerResult:
+    """Plan once from ``start`` to ``goal`` ((x, y), world units) on ``grid``; see RrtPlanner.
+
+    Raises ValueError for a start or goal that is non-finite, outside the map or on an occupied
+    (or inflated) cell. Running out of budget is a status of the result, not an error.
+    """
+    return RrtPlanner(grid, planner_settings(options, "plan")).plan(start, goal)
+
+
+@dataclass(frozen=True)
+class PlanningRun:
+    """The result of one planning call on a scenario.
+
+    result:   the core's PlannerResult (path, tree, statistics).
+    occupied: uint8 (height, width), the grid planned on before inflation, 1 = occupied.
+    inflated: uint8 (height, width), the cells the planner avoided (occupied or within the robot
+              radius of an occupied cell); equal to ``occupied`` without a robot radius.
+    spec:     the settings used; keep_running and gamma as the planner resolved them (gamma is None
+              for RRT).
+    """
+
+    result: _core.PlannerResult
+    occupied: np.ndarray
+    inflated: np.ndarray
+    spec: PlanningConfig
+    keep_running: bool
+    gamma: float | None
+    geometry: _core.GridGeometry
+
+
+def planning_grid(scenario: Scenario, spec: PlanningConfig, log_odds: np.ndarray | None = None) -> _core.OccupancyGrid:
+    """The grid to plan on: the world, or the mapped grid thresholded (see PlanningConfig.on).
+
+    For ``on == "map"``, ``log_odds`` (float32 (height, width)) is the map to threshold; without it
+    the scenario's mapping is run first and its final map used.
+    """
+    if spec.on == "world":
+        return build_world(scenario.world)
+    if log_odds is None:
+        from gridnav.pipelines.mapping import run_mapping
+
+        log_odds = run_mapping(scenario, snapshot_every=0).log_odds[-1]
+    grid = new_log_odds_grid(scenario)
+    grid.log_odds[...] = log_odds
+    return _core.OccupancyGrid.from_log_odds(grid, spec.occupied_above, spec.unknown)
+
+
+def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
+                 log_odds: np.ndarray | None = None) -> PlanningRun:
+    """Plan the scenario's query (or ``spec``'s) with the core's RrtPlanner.
+
+    Raises ValueError when the scenario has no [planning] table, or when the start or goal is not on a
+    free cell of the grid planned on (occupied, inflated, or unknown under the "occupied" policy).
+    """
+    spec = spec if spec is not None else scenario.planning
+    if spec is None:
+        raise ValueError(f"{scenario.source}: the scenario has no [planning] table")
+    world = check_scenario(scenario)
+    for name, point in (("planning.start", spec.start), ("planning.goal", spec.goal)):
+        check_point_free(world, *point, name)
+    grid = planning_grid(scenario, spec, log_odds)
+    planner = RrtPlanner(grid, spec.settings())
+    try:
+        result = planner.plan(spec.start, spec.goal)
+    except ValueError as exc:
+        if spec.on == "map":
+            raise ValueError(f"planning on the mapped grid (unknown cells {spec.unknown}): {exc}") from None
+        raise
+    return PlanningRun(
+        result=result,
+        occupied=grid.cells.copy(),
+        inflated=planner.planning_grid.cells.copy(),
+        spec=spec,
+        keep_running=planner.keep_running,
+        gamma=planner.gamma if spec.planner == "rrt-star" else None,
+        geometry=grid.geometry,
+    )
+
+
+def shortest_path(grid: _core.OccupancyGrid, start, goal) -> tuple[float, np.ndarray]:
+    """(length, vertices (K, 2)) of the exact any-angle shortest path for a point robot on ``grid``:
+    the optimum RRT* converges to (the core's visibility-graph search); (inf, (0, 2)) if none."""
+    optimum = _core.any_angle_optimum(grid, start, goal)
+    return float(optimum.length), np.asarray(optimum.path).reshape(-1, 2)
+
+
+__all__ = ["PlannerSettings", "PlanningRun", "RrtPlanner", "plan", "planning_grid", "run_planning", "shortest_path"]
