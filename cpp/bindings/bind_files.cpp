@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bindings.hpp"
+#include "gridnav/file_error.hpp"
 #include "gridnav/movingai.hpp"
 
 namespace gridnav::bindings {

@@ -3,7 +3,6 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -14,12 +13,6 @@
 #include "gridnav/grid_geometry.hpp"
 
 namespace gridnav {
-
-FileOpenError::FileOpenError(const std::string& path, const std::string& description, int error_code)
-    : std::runtime_error(description + " " + path + (error_code != 0 ? ": " + std::string(std::strerror(error_code)) : "")),
-      path_(path),
-      description_(description),
-      error_code_(error_code) {}
 
 namespace {
 

@@ -17,27 +17,11 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/file_error.hpp"
 #include "gridnav/occupancy_grid.hpp"
 #include "gridnav/types.hpp"
 
 namespace gridnav {
-
-// A file that could not be opened for reading. what() names the file, what it was to be read as and
-// the system's reason; error_code() is the errno value (0 when the system gave none).
-class FileOpenError : public std::runtime_error {
-public:
-    FileOpenError(const std::string& path, const std::string& description, int error_code);
-
-    const std::string& path() const { return path_; }
-    // What was being opened, e.g. "cannot open MovingAI map".
-    const std::string& description() const { return description_; }
-    int error_code() const { return error_code_; }
-
-private:
-    std::string path_;
-    std::string description_;
-    int error_code_;
-};
 
 // The map of a .map file. Throws FileOpenError, or std::invalid_argument for a missing or malformed
 // header (each of `type octile`, `height H`, `width W` once, H, W >= 1, then `map`), a row of the

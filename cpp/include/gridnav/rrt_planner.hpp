@@ -50,7 +50,8 @@ enum class StopReason {
 // "solved", "no_path", "invalid_start", "invalid_goal"; "first_solution", "iteration_budget",
 // "time_limit", "invalid_input". The parsers ignore case and also accept '_' for '-' (and "rrt*",
 // "rrtstar", "sqrtapprox"), and throw std::invalid_argument naming the option ("planner",
-// "nearest") and the canonical names for anything else.
+// "nearest") and the canonical names for anything else. The *_name functions throw
+// std::invalid_argument for a value that is no enumerator (cast from a bad integer).
 PlannerType planner_type_from_name(const std::string& name);
 NearestNeighborsType nearest_neighbors_from_name(const std::string& name);
 const char* planner_type_name(PlannerType type);
