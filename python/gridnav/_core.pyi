@@ -1,32 +1,51 @@
 """
-gridnav's C++ core: log-odds grids, exact ray casting, scan insertion and planning.
+gridnav's C++ core: log-odds grids, exact ray casting, scan insertion, planning and map files.
 """
 from __future__ import annotations
 import numpy
 import numpy.typing
+import os
 import typing
-__all__: list[str] = ['BeamFan', 'GridGeometry', 'InsertStats', 'LogOddsGrid', 'OccupancyGrid', 'PlannerResult', 'RrtPlanner', 'SensorModel', 'cast_ray', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'log_odds_to_probability', 'plan', 'probability_to_log_odds', 'segment_is_free']
+__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'PlannerResult', 'RrtPlanner', 'ScanInserter', 'SensorModel', 'any_angle_optimum', 'cast_ray', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'log_odds_to_probability', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'segment_is_free']
 class GridGeometry:
     """
     Size, resolution and placement of a grid. Cell (ix, iy) covers
     [ox + ix*res, ox + (ix+1)*res) x [oy + iy*res, oy + (iy+1)*res).
     """
     __hash__: typing.ClassVar[None] = None
-    def __eq__(self, arg0: GridGeometry) -> bool:
-        ...
+    def __eq__(self, other: GridGeometry) -> bool:
+        """
+        Same size, resolution and origin.
+        """
     def __init__(self, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, resolution: typing.SupportsFloat | typing.SupportsIndex = 1.0, origin: typing.Any = (0.0, 0.0)) -> None:
         """
         width, height in cells; resolution in world units per cell; origin = world (x, y) of the
         corner of cell (0, 0). Raises ValueError for sizes < 1, resolution <= 0, non-finite values.
         """
     def __repr__(self) -> str:
-        ...
+        """
+        GridGeometry(width=..., height=..., resolution=..., origin=(...)).
+        """
     def cell_center(self, ix: typing.SupportsInt | typing.SupportsIndex, iy: typing.SupportsInt | typing.SupportsIndex) -> tuple[float, float]:
         """
         World (x, y) of the centre of cell (ix, iy).
         """
+    def cells_in_box(self, x_min: typing.SupportsFloat | typing.SupportsIndex, y_min: typing.SupportsFloat | typing.SupportsIndex, x_max: typing.SupportsFloat | typing.SupportsIndex, y_max: typing.SupportsFloat | typing.SupportsIndex) -> tuple[int, int, int, int] | None:
+        """
+        (ix0, iy0, ix1, iy1), inclusive: the cells whose centres lie in the closed box
+        [x_min, x_max] x [y_min, y_max] (world units), clipped to the grid; None when there is none.
+        The cells OccupancyGrid.add_rectangle occupies. Raises ValueError for non-finite bounds or
+        x_min > x_max or y_min > y_max.
+        """
     def contains_point(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> bool:
-        ...
+        """
+        True when the point lies in the grid's half-open extent (False for non-finite values).
+        """
+    def covered_box(self, x_min: typing.SupportsFloat | typing.SupportsIndex, y_min: typing.SupportsFloat | typing.SupportsIndex, x_max: typing.SupportsFloat | typing.SupportsIndex, y_max: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float, float, float] | None:
+        """
+        (x0, y0, x1, y1): the world rectangle covered by the cells of cells_in_box (their union,
+        [x0, x1) x [y0, y1)); None when there is none. Raises ValueError like cells_in_box.
+        """
     def world_to_cell(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> tuple[int, int]:
         """
         (ix, iy) of the cell containing the point; may lie outside the grid.
@@ -37,13 +56,19 @@ class GridGeometry:
         """
     @property
     def height(self) -> int:
-        ...
+        """
+        Height in cells.
+        """
     @property
     def origin(self) -> tuple[float, float]:
-        ...
+        """
+        World (x, y) of the corner of cell (0, 0) with the smallest coordinates.
+        """
     @property
     def resolution(self) -> float:
-        ...
+        """
+        World units per cell.
+        """
     @property
     def shape(self) -> tuple[int, int]:
         """
@@ -51,7 +76,9 @@ class GridGeometry:
         """
     @property
     def width(self) -> int:
-        ...
+        """
+        Width in cells.
+        """
 class LogOddsGrid:
     """
     Dense 2D log-odds occupancy map (float32, row-major, indexed [iy, ix]).
@@ -68,7 +95,7 @@ class LogOddsGrid:
         """
     def known_mask(self) -> numpy.typing.NDArray[numpy.bool]:
         """
-        A new bool array (height, width): True where a cell differs from the prior.
+        A new bool array (height, width): True where a cell is known, i.e. differs from the prior.
         """
     def probabilities(self) -> numpy.typing.NDArray[numpy.float64]:
         """
@@ -83,20 +110,29 @@ class LogOddsGrid:
         Every cell back to the prior.
         """
     def set_clamping(self, clamp_min: typing.SupportsFloat | typing.SupportsIndex, clamp_max: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
+        """
+        New clamping bounds for later updates; existing values are kept. Raises ValueError unless
+        clamp_min <= prior_log_odds <= clamp_max.
+        """
     def set_log_odds(self, ix: typing.SupportsInt | typing.SupportsIndex, iy: typing.SupportsInt | typing.SupportsIndex, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
         Raises IndexError outside the grid.
         """
     @property
     def clamp_max(self) -> float:
-        ...
+        """
+        Upper clamping bound of every update.
+        """
     @property
     def clamp_min(self) -> float:
-        ...
+        """
+        Lower clamping bound of every update.
+        """
     @property
     def geometry(self) -> GridGeometry:
-        ...
+        """
+        The grid's GridGeometry.
+        """
     @property
     def log_odds(self) -> numpy.ndarray:
         """
@@ -110,7 +146,9 @@ class LogOddsGrid:
         """
     @property
     def prior_log_odds(self) -> float:
-        ...
+        """
+        The value every cell starts at; a cell is unknown while it holds it.
+        """
 class OccupancyGrid:
     """
     Binary grid (uint8, 1 = occupied): the ground-truth world and the map a planner uses.
@@ -132,7 +170,8 @@ class OccupancyGrid:
         """
     def add_rectangle(self, x_min: typing.SupportsFloat | typing.SupportsIndex, y_min: typing.SupportsFloat | typing.SupportsIndex, x_max: typing.SupportsFloat | typing.SupportsIndex, y_max: typing.SupportsFloat | typing.SupportsIndex) -> int:
         """
-        Occupy every cell whose centre lies in the closed box (world units); returns the count.
+        Occupy every cell whose centre lies in the closed box (world units), the cells of
+        GridGeometry.cells_in_box; returns their count.
         """
     def is_free_point(self, x: typing.SupportsFloat | typing.SupportsIndex, y: typing.SupportsFloat | typing.SupportsIndex) -> bool:
         """
@@ -143,7 +182,9 @@ class OccupancyGrid:
         Raises IndexError outside the grid.
         """
     def set_occupied(self, ix: typing.SupportsInt | typing.SupportsIndex, iy: typing.SupportsInt | typing.SupportsIndex, value: bool) -> None:
-        ...
+        """
+        Raises IndexError outside the grid.
+        """
     @property
     def cells(self) -> numpy.ndarray:
         """
@@ -151,10 +192,14 @@ class OccupancyGrid:
         """
     @property
     def geometry(self) -> GridGeometry:
-        ...
+        """
+        The grid's GridGeometry.
+        """
     @property
     def occupied_count(self) -> int:
-        ...
+        """
+        Number of occupied cells.
+        """
 class SensorModel:
     """
     Inverse sensor model in log-odds: l_occ is added to a cell measured occupied,
@@ -171,31 +216,46 @@ class SensorModel:
         The constant model (the assignment's +0.9 / -0.7). Raises ValueError unless l_occ > 0 > l_free.
         """
     def __repr__(self) -> str:
-        ...
+        """
+        SensorModel(l_occ=..., l_free=...).
+        """
     @property
     def l_free(self) -> float:
-        ...
+        """
+        Log-odds added to a cell measured free (< 0).
+        """
     @property
     def l_occ(self) -> float:
-        ...
+        """
+        Log-odds added to a cell measured occupied (> 0).
+        """
 class InsertStats:
     """
     How many cell updates one insertion made.
     """
     def __repr__(self) -> str:
-        ...
+        """
+        InsertStats(free_updates=..., occupied_updates=...).
+        """
     @property
     def free_updates(self) -> int:
-        ...
+        """
+        Cell updates with l_free.
+        """
     @property
     def occupied_updates(self) -> int:
-        ...
+        """
+        Cell updates with l_occ.
+        """
 class BeamFan:
     """
     A fan of beams centred on a heading. Angles in degrees, measured from +x toward +y.
     """
     def __init__(self, beam_count: typing.SupportsInt | typing.SupportsIndex, step_deg: typing.SupportsFloat | typing.SupportsIndex, max_range: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
+        """
+        beam_count beams step_deg apart, centred on the heading, each measuring up to max_range.
+        Raises ValueError for beam_count < 1, a non-finite step or max_range <= 0.
+        """
     def angles_deg(self, heading_deg: typing.SupportsFloat | typing.SupportsIndex) -> numpy.typing.NDArray[numpy.float64]:
         """
         Beam angles (beam_count,) in degrees.
@@ -207,17 +267,77 @@ class BeamFan:
         """
     def simulate_many(self, world: OccupancyGrid, poses: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
         """
-        poses (S, 3) as x, y, heading_deg -> ranges (S, beam_count).
+        poses (S, 3) as x, y, heading_deg -> ranges (S, beam_count), each row what simulate returns.
+        Raises ValueError naming the first bad pose before simulating any.
         """
     @property
     def beam_count(self) -> int:
-        ...
+        """
+        Number of beams.
+        """
     @property
     def max_range(self) -> float:
-        ...
+        """
+        The longest range measured, world units.
+        """
     @property
     def step_deg(self) -> float:
-        ...
+        """
+        Degrees between neighbouring beams.
+        """
+class ScanInserter:
+    """
+    Inserts scans into LogOddsGrids with one sensor model and mode, keeping its working memory
+    between calls (what the module functions of the same names do with a fresh one). Every call
+    validates all of its input before the first update, releases the GIL, and returns InsertStats.
+    One inserter serves one call at a time; calls from several threads take turns.
+    """
+    def __init__(self, model: SensorModel, mode: str = 'per-scan') -> None:
+        """
+        Raises ValueError for an unknown mode.
+        mode 'per-scan' (each cell once per scan, occupied wins; OctoMap's insertPointCloud) or
+        'per-beam' (each beam in turn; insertRay); 'per_scan' and 'per_beam' are accepted too.
+        """
+    def insert_endpoint_scans(self, grid: LogOddsGrid, origins: typing.Any, endpoints: typing.Any, offsets: typing.Any, max_range: typing.SupportsFloat | typing.SupportsIndex) -> InsertStats:
+        """
+        Insert S scans given as endpoints in one call: origins (S, 2), endpoints (N, 2) and integer
+        offsets (S + 1,): scan i's beams are endpoints[offsets[i]:offsets[i + 1]]. offsets starts at
+        0, never decreases and ends at N. The same as S insert_scan_endpoints calls, validated
+        before the first update.
+        """
+    def insert_scan(self, grid: LogOddsGrid, origin: typing.Any, angles_deg: typing.Any, ranges: typing.Any, max_range: typing.SupportsFloat | typing.SupportsIndex) -> InsertStats:
+        """
+        Insert one scan: beam angles (B,) in degrees and ranges (B,), +inf or > max_range a miss.
+        Raises ValueError for a bad origin, negative or NaN ranges, non-finite angles, wrong shapes
+        or max_range <= 0; nothing is written then.
+        """
+    def insert_scan_endpoints(self, grid: LogOddsGrid, origin: typing.Any, endpoints: typing.Any, max_range: typing.SupportsFloat | typing.SupportsIndex) -> InsertStats:
+        """
+        Insert one scan given as beam endpoints (B, 2): a beam no longer than max_range is a hit
+        and ends in the cell it enters at its endpoint (on a cell boundary, the cell beyond it).
+        Raises ValueError like insert_scan.
+        """
+    def insert_scans(self, grid: LogOddsGrid, origins: typing.Any, angles_deg: typing.Any, ranges: typing.Any, max_range: typing.SupportsFloat | typing.SupportsIndex) -> InsertStats:
+        """
+        Insert S scans in one call: origins (S, 2), angles_deg (S, B), ranges (S, B); the same as S
+        insert_scan calls. Everything is validated before the first update, so a bad scan leaves
+        the grid untouched; the error names the scan.
+        """
+    @property
+    def mode(self) -> str:
+        """
+        The canonical name of the mode, one of INSERT_MODES.
+        """
+    @property
+    def model(self) -> SensorModel:
+        """
+        The sensor model (a copy).
+        """
+    @property
+    def scratch_bytes(self) -> int:
+        """
+        Bytes of working memory kept between calls.
+        """
 class PlannerResult:
     """
     What one planning call found. Arrays are fresh copies on every access.
@@ -278,7 +398,9 @@ class PlannerResult:
         """
     @property
     def solved(self) -> bool:
-        ...
+        """
+        True when status is 'solved'.
+        """
     @property
     def status(self) -> str:
         """
@@ -296,24 +418,28 @@ class PlannerResult:
         """
     @property
     def tree_size(self) -> int:
-        ...
+        """
+        N: the number of the tree's vertices.
+        """
 class RrtPlanner:
     """
     RRT / RRT* for a point robot on an OccupancyGrid, with straight edges checked by the
     exact traversal and OMPL's nearest-neighbour structures.
     """
-    def __init__(self, grid: OccupancyGrid, *, planner: str = 'rrt', nearest: str = 'gnat', step: typing.SupportsFloat | typing.SupportsIndex = 25.0, goal_bias: typing.SupportsFloat | typing.SupportsIndex = 0.05, goal_radius: typing.SupportsFloat | typing.SupportsIndex = 10.0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 20000, time_limit: typing.SupportsFloat | typing.SupportsIndex = 5.0, keep_running: bool | None = None, gamma: typing.SupportsFloat | typing.SupportsIndex | None = None, robot_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.Any = 0) -> None:
+    def __init__(self, grid: OccupancyGrid, *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, robot_radius: typing.SupportsFloat | typing.SupportsIndex, seed: typing.Any) -> None:
         """
-        planner: 'rrt' or 'rrt-star'. nearest: OMPL's nearest-neighbour structure, 'gnat' (exact, default),
-        'sqrt-approx' (approximate) or 'linear' (exact brute force). step: maximum edge length (world units).
-        goal_bias: probability that a sample is the goal point. goal_radius: a vertex this close to the goal
-        connects to it; the path ends exactly at the goal point. max_iterations, time_limit (seconds): the
-        budgets; the first one reached ends the run. keep_running: keep sampling after the first solution to
-        shorten it (default: False for 'rrt', True for 'rrt-star'). gamma: RRT* radius constant (None: 1.1 x
-        Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu). robot_radius: obstacles are
-        inflated by it first. seed: the generator's seed (an integer in [0, 2^64)); the same seed gives the
-        same tree and path bit for bit when the iteration budget ends the run.
-        Raises ValueError naming the option for a bad value.
+        Every option is a required keyword argument.
+        planner: 'rrt' or 'rrt-star' (PLANNERS). nearest: OMPL's nearest-neighbour structure, 'gnat' (exact),
+        'sqrt-approx' (approximate) or 'linear' (exact brute force) (NEAREST_NEIGHBORS). step: maximum edge
+        length (world units, > 0). goal_bias: probability in [0, 1] that a sample is the goal point.
+        goal_radius: a vertex this close to the goal (world units, >= 0) connects to it; the path ends exactly
+        at the goal point. max_iterations (>= 1), time_limit (seconds, > 0, inf allowed): the budgets; the
+        first one reached ends the run. keep_running: keep sampling after the first solution to shorten it;
+        None: False for 'rrt', True for 'rrt-star'. gamma: RRT* radius constant (> 0); None: 1.1 x Karaman &
+        Frazzoli's bound sqrt(6 mu / pi) from the free area mu. robot_radius: obstacles are inflated by it
+        first (world units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the same seed gives
+        the same tree and path bit for bit when the iteration budget ends the run.
+        Raises ValueError naming the option for a bad value, TypeError for a missing option.
         """
     def near_radius(self, n: typing.SupportsInt | typing.SupportsIndex) -> float:
         """
@@ -336,22 +462,34 @@ class RrtPlanner:
         """
     @property
     def goal_bias(self) -> float:
-        ...
+        """
+        Probability that a sample is the goal point.
+        """
     @property
     def goal_radius(self) -> float:
-        ...
+        """
+        A vertex this close to the goal connects to it.
+        """
     @property
     def keep_running(self) -> bool:
-        ...
+        """
+        Whether sampling goes on after the first solution (None resolved to the planner's choice).
+        """
     @property
     def max_iterations(self) -> int:
-        ...
+        """
+        The iteration budget: samples drawn at most.
+        """
     @property
     def nearest(self) -> str:
-        ...
+        """
+        The nearest-neighbour structure's canonical name.
+        """
     @property
     def planner(self) -> str:
-        ...
+        """
+        The planner's canonical name: 'rrt' or 'rrt-star'.
+        """
     @property
     def planning_grid(self) -> OccupancyGrid:
         """
@@ -359,16 +497,101 @@ class RrtPlanner:
         """
     @property
     def robot_radius(self) -> float:
-        ...
+        """
+        The radius the obstacles were inflated by.
+        """
     @property
     def seed(self) -> int:
-        ...
+        """
+        The generator's seed.
+        """
     @property
     def step(self) -> float:
-        ...
+        """
+        Maximum edge length.
+        """
     @property
     def time_limit(self) -> float:
+        """
+        The wall-clock budget in seconds.
+        """
+class AnyAngleOptimum:
+    """
+    The shortest path of straight segments that segment_is_free accepts, from
+    any_angle_optimum: what RRT* converges to on the grid.
+    """
+    def __repr__(self) -> str:
         ...
+    @property
+    def corners(self) -> int:
+        """
+        The convex corners of the blocked cells: the graph's vertices besides start and goal.
+        """
+    @property
+    def length(self) -> float:
+        """
+        The path's length (world units); inf when unreachable.
+        """
+    @property
+    def path(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (K, 2): the start, the corners bent at, the goal; (0, 2) when unreachable.
+        """
+    @property
+    def segment_checks(self) -> int:
+        """
+        The exact segment checks A* needed.
+        """
+class MovingAIQuery:
+    """
+    One query (line) of a MovingAI .scen file.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def bucket(self) -> int:
+        """
+        The scenario's difficulty bucket.
+        """
+    @property
+    def goal(self) -> tuple:
+        """
+        (x, y): the goal cell, as start.
+        """
+    @property
+    def map(self) -> str:
+        """
+        The map's name as the scenario gives it, e.g. 'maps/dao/arena.map'.
+        """
+    @property
+    def map_height(self) -> int:
+        """
+        The map's height in cells.
+        """
+    @property
+    def map_width(self) -> int:
+        """
+        The map's width in cells.
+        """
+    @property
+    def octile_length(self) -> float:
+        """
+        The shortest 8-connected path (diagonal steps sqrt 2, no corner cutting); an any-angle
+        path may only undercut it.
+        """
+    @property
+    def start(self) -> tuple:
+        """
+        (x, y): the start cell, which is also the start point in read_movingai_map's frame.
+        """
+def any_angle_optimum(grid: OccupancyGrid, start: typing.Any, goal: typing.Any) -> AnyAngleOptimum:
+    """
+    The shortest path from start to goal ((x, y), world units) made of straight segments that
+    segment_is_free accepts in the direction travelled: A* on the visibility graph of the blocked
+    cells' convex corners (cells outside the grid count as blocked), each nudged 1e-6 cells into
+    the free cell that sees it. The optimum that RRT* converges to. Raises ValueError for a start
+    or goal that is non-finite, outside the grid or on an occupied cell.
+    """
 def cast_ray(geometry: GridGeometry, origin: typing.Any, direction: typing.Any, max_range: typing.SupportsFloat | typing.SupportsIndex, stop_at: OccupancyGrid = None) -> tuple[numpy.typing.NDArray[numpy.int64], numpy.typing.NDArray[numpy.float64], bool]:
     """
     Exact traversal: (cells (N, 2) int64 as (ix, iy), entry distances (N,), hit) for every cell
@@ -394,43 +617,66 @@ def inflate_obstacles(grid: OccupancyGrid, radius: typing.SupportsFloat | typing
     A copy whose occupied cells are the occupied cells of grid plus every cell with a point closer
     than radius (world units) to a point of an occupied cell. Raises ValueError for radius < 0.
     """
+def insert_endpoint_scans(grid: LogOddsGrid, model: SensorModel, origins: typing.Any, endpoints: typing.Any, offsets: typing.Any, max_range: typing.SupportsFloat | typing.SupportsIndex, mode: str = 'per_scan') -> InsertStats:
+    """
+    Insert S scans given as endpoints in one call: origins (S, 2), endpoints (N, 2) and integer
+    offsets (S + 1,): scan i's beams are endpoints[offsets[i]:offsets[i + 1]]. offsets starts at
+    0, never decreases and ends at N. The same as S insert_scan_endpoints calls, validated
+    before the first update.
+    mode 'per-scan' (each cell once per scan, occupied wins; OctoMap's insertPointCloud) or
+    'per-beam' (each beam in turn; insertRay); 'per_scan' and 'per_beam' are accepted too.
+    """
 def insert_scan(grid: LogOddsGrid, model: SensorModel, origin: typing.Any, angles_deg: typing.Any, ranges: typing.Any, max_range: typing.SupportsFloat | typing.SupportsIndex, mode: str = 'per_scan') -> InsertStats:
     """
-    Insert one scan: beam angles (B,) in degrees and ranges (B,) (+inf or > max_range = miss).
-    mode 'per_scan' (each cell once, occupied wins) or 'per_beam'. Raises ValueError for a bad
-    origin, negative or NaN ranges, wrong shapes; nothing is written then.
+    Insert one scan: beam angles (B,) in degrees and ranges (B,), +inf or > max_range a miss.
+    Raises ValueError for a bad origin, negative or NaN ranges, non-finite angles, wrong shapes
+    or max_range <= 0; nothing is written then.
+    mode 'per-scan' (each cell once per scan, occupied wins; OctoMap's insertPointCloud) or
+    'per-beam' (each beam in turn; insertRay); 'per_scan' and 'per_beam' are accepted too.
     """
 def insert_scan_endpoints(grid: LogOddsGrid, model: SensorModel, origin: typing.Any, endpoints: typing.Any, max_range: typing.SupportsFloat | typing.SupportsIndex, mode: str = 'per_scan') -> InsertStats:
     """
-    Insert one scan given as beam endpoints (B, 2): a beam no longer than max_range is a hit.
+    Insert one scan given as beam endpoints (B, 2): a beam no longer than max_range is a hit
+    and ends in the cell it enters at its endpoint (on a cell boundary, the cell beyond it).
+    Raises ValueError like insert_scan.
+    mode 'per-scan' (each cell once per scan, occupied wins; OctoMap's insertPointCloud) or
+    'per-beam' (each beam in turn; insertRay); 'per_scan' and 'per_beam' are accepted too.
     """
 def insert_scans(grid: LogOddsGrid, model: SensorModel, origins: typing.Any, angles_deg: typing.Any, ranges: typing.Any, max_range: typing.SupportsFloat | typing.SupportsIndex, mode: str = 'per_scan') -> InsertStats:
     """
-    Insert S scans in one call: origins (S, 2), angles_deg (S, B), ranges (S, B). All inputs are
-    validated before the first update, so a bad scan leaves the grid untouched.
+    Insert S scans in one call: origins (S, 2), angles_deg (S, B), ranges (S, B); the same as S
+    insert_scan calls. Everything is validated before the first update, so a bad scan leaves
+    the grid untouched; the error names the scan.
+    mode 'per-scan' (each cell once per scan, occupied wins; OctoMap's insertPointCloud) or
+    'per-beam' (each beam in turn; insertRay); 'per_scan' and 'per_beam' are accepted too.
     """
 def log_odds_to_probability(log_odds: typing.SupportsFloat | typing.SupportsIndex) -> float:
-    ...
-def plan(grid: OccupancyGrid, start: typing.Any, goal: typing.Any, *, planner: str = 'rrt', nearest: str = 'gnat', step: typing.SupportsFloat | typing.SupportsIndex = 25.0, goal_bias: typing.SupportsFloat | typing.SupportsIndex = 0.05, goal_radius: typing.SupportsFloat | typing.SupportsIndex = 10.0, max_iterations: typing.SupportsInt | typing.SupportsIndex = 20000, time_limit: typing.SupportsFloat | typing.SupportsIndex = 5.0, keep_running: bool | None = None, gamma: typing.SupportsFloat | typing.SupportsIndex | None = None, robot_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, seed: typing.Any = 0) -> PlannerResult:
     """
-    Plan once: RrtPlanner(grid, ...).plan(start, goal) -> PlannerResult.
-    planner: 'rrt' or 'rrt-star'. nearest: OMPL's nearest-neighbour structure, 'gnat' (exact, default),
-    'sqrt-approx' (approximate) or 'linear' (exact brute force). step: maximum edge length (world units).
-    goal_bias: probability that a sample is the goal point. goal_radius: a vertex this close to the goal
-    connects to it; the path ends exactly at the goal point. max_iterations, time_limit (seconds): the
-    budgets; the first one reached ends the run. keep_running: keep sampling after the first solution to
-    shorten it (default: False for 'rrt', True for 'rrt-star'). gamma: RRT* radius constant (None: 1.1 x
-    Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu). robot_radius: obstacles are
-    inflated by it first. seed: the generator's seed (an integer in [0, 2^64)); the same seed gives the
-    same tree and path bit for bit when the iteration budget ends the run.
-    Raises ValueError naming the option for a bad value.
+    p = 1 / (1 + exp(-l)).
     """
 def probability_to_log_odds(probability: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
     Raises ValueError unless 0 < probability < 1.
+    """
+def read_movingai_map(path: os.PathLike | str | bytes) -> OccupancyGrid:
+    """
+    The OccupancyGrid of a MovingAI .map file: geometry (W, H, resolution 1, origin (-0.5, -0.5)), so
+    that map column x, row y (row 0 at the top) is cell (x, y) with its centre at the point (x, y).
+    '.', 'G' and 'S' are free, every other character occupied. Raises OSError (FileNotFoundError,
+    ...) for a file that cannot be opened, ValueError naming the file, the line and what was
+    expected for a malformed one.
+    """
+def read_movingai_scenario(path: os.PathLike | str | bytes) -> list[MovingAIQuery]:
+    """
+    Every query of a MovingAI .scen file, in order: list[MovingAIQuery]. Raises OSError for a file
+    that cannot be opened, ValueError naming the file and the line for a line without the nine
+    fields, a field that is not a number, or a start or goal outside the query's map.
     """
 def segment_is_free(grid: OccupancyGrid, start: typing.Any, end: typing.Any) -> bool:
     """
     True when the straight segment crosses no occupied cell (the exact traversal from start, exact
     corner crossings stepping in y first) and both ends lie inside the grid.
     """
+INSERT_MODES: tuple = ('per-scan', 'per-beam')
+NEAREST_NEIGHBORS: tuple = ('gnat', 'sqrt-approx', 'linear')
+PLANNERS: tuple = ('rrt', 'rrt-star')
