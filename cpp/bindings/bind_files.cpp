@@ -20,6 +20,18 @@ namespace py = pybind11;
 
 namespace {
 
+// A reader of one file, taking a str or an os.PathLike and releasing the GIL while it reads.
+template <class Result>
+void def_reader(py::module_& m, const char* name, Result (*read)(const std::string&), const char* doc) {
+    m.def(
+        name,
+        [read](const std::filesystem::path& path) {
+            py::gil_scoped_release release;
+            return read(path.string());
+        },
+        py::arg("path"), doc);
+}
+
 // OSError(errno, message, filename): errno picks the subclass (FileNotFoundError, PermissionError,
 // IsADirectoryError), and str() ends with the file's name.
 void raise_os_error(const FileOpenError& e) {
@@ -61,27 +73,16 @@ void bind_files(py::module_& m) {
                    ", octile_length=" + std::string(py::repr(py::float_(q.octile_length))) + ")";
         });
 
-    m.def("read_movingai_map",
-          [](const std::filesystem::path& path) {
-              py::gil_scoped_release release;
-              return read_movingai_map(path.string());
-          },
-          py::arg("path"),
-          "The OccupancyGrid of a MovingAI .map file: geometry (W, H, resolution 1, origin (-0.5, -0.5)), so\n"
-          "that map column x, row y (row 0 at the top) is cell (x, y) with its centre at the point (x, y).\n"
-          "'.', 'G' and 'S' are free, every other character occupied. Raises OSError (FileNotFoundError,\n"
-          "...) for a file that cannot be opened, ValueError naming the file, the line and what was\n"
-          "expected for a malformed one.");
-
-    m.def("read_movingai_scenario",
-          [](const std::filesystem::path& path) {
-              py::gil_scoped_release release;
-              return read_movingai_scenario(path.string());
-          },
-          py::arg("path"),
-          "Every query of a MovingAI .scen file, in order: list[MovingAIQuery]. Raises OSError for a file\n"
-          "that cannot be opened, ValueError naming the file and the line for a line without the nine\n"
-          "fields, a field that is not a number, or a start or goal outside the query's map.");
+    def_reader(m, "read_movingai_map", &read_movingai_map,
+               "The OccupancyGrid of a MovingAI .map file: geometry (W, H, resolution 1, origin (-0.5, -0.5)), so\n"
+               "that map column x, row y (row 0 at the top) is cell (x, y) with its centre at the point (x, y).\n"
+               "'.', 'G' and 'S' are free, every other character occupied. Raises OSError (FileNotFoundError,\n"
+               "...) for a file that cannot be opened, ValueError naming the file, the line and what was\n"
+               "expected for a malformed one.");
+    def_reader(m, "read_movingai_scenario", &read_movingai_scenario,
+               "Every query of a MovingAI .scen file, in order: list[MovingAIQuery]. Raises OSError for a file\n"
+               "that cannot be opened, ValueError naming the file and the line for a line without the nine\n"
+               "fields, a field that is not a number, or a start or goal outside the query's map.");
 }
 
 }  // namespace gridnav::bindings

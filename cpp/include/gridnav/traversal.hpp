@@ -9,6 +9,23 @@
 
 namespace gridnav {
 
+// One axis of a walk from coordinate p in direction component d, in the cell of index `index` of a
+// grid whose cells start at `origin` and are `res` wide: the step (+1, -1, or 0 when d = 0 and no
+// boundary of that axis is ever crossed), the distance to the first boundary crossed and the
+// distance between two boundaries.
+struct AxisWalk {
+    int step;
+    double t_max;
+    double t_delta;
+};
+
+inline AxisWalk axis_walk(double p, double d, double origin, int index, double res) {
+    if (d > 0.0) return AxisWalk{1, (origin + (index + 1) * res - p) / d, res / d};
+    if (d < 0.0) return AxisWalk{-1, (origin + index * res - p) / d, -res / d};
+    const double inf = std::numeric_limits<double>::infinity();
+    return AxisWalk{0, inf, inf};
+}
+
 // Walks a ray cell by cell. Distances are in world units along the unit direction.
 //
 // Tie rule: where the ray passes exactly through a cell corner (the distances to the next x and the
@@ -24,34 +41,14 @@ public:
         const Cell c = g.world_to_cell(x, y);
         ix_ = c.ix;
         iy_ = c.iy;
-        const double inf = std::numeric_limits<double>::infinity();
-        const double res = g.resolution();
-        if (dx > 0.0) {
-            step_x_ = 1;
-            t_max_x_ = (g.origin_x() + (ix_ + 1) * res - x) / dx;
-            t_delta_x_ = res / dx;
-        } else if (dx < 0.0) {
-            step_x_ = -1;
-            t_max_x_ = (g.origin_x() + ix_ * res - x) / dx;
-            t_delta_x_ = -res / dx;
-        } else {
-            step_x_ = 0;
-            t_max_x_ = inf;
-            t_delta_x_ = inf;
-        }
-        if (dy > 0.0) {
-            step_y_ = 1;
-            t_max_y_ = (g.origin_y() + (iy_ + 1) * res - y) / dy;
-            t_delta_y_ = res / dy;
-        } else if (dy < 0.0) {
-            step_y_ = -1;
-            t_max_y_ = (g.origin_y() + iy_ * res - y) / dy;
-            t_delta_y_ = -res / dy;
-        } else {
-            step_y_ = 0;
-            t_max_y_ = inf;
-            t_delta_y_ = inf;
-        }
+        const AxisWalk ax = axis_walk(x, dx, g.origin_x(), ix_, g.resolution());
+        const AxisWalk ay = axis_walk(y, dy, g.origin_y(), iy_, g.resolution());
+        step_x_ = ax.step;
+        t_max_x_ = ax.t_max;
+        t_delta_x_ = ax.t_delta;
+        step_y_ = ay.step;
+        t_max_y_ = ay.t_max;
+        t_delta_y_ = ay.t_delta;
     }
 
     Cell cell() const { return Cell{ix_, iy_}; }
