@@ -62,7 +62,8 @@ InsertStats insert_scan(BoundInserter& self, LogOddsGrid& grid, py::handle origi
     check_shape(a, {-1}, fn, "angles_deg");
     check_shape(r, {a.shape(0)}, fn, "ranges");
     check_finite(a, fn, "angles_deg");
-    return self.run([&](ScanInserter& ins) { return ins.insert_polar(grid, o, a.data(), r.data(), a.shape(0), max_range); });
+    return self.run(
+        [&](ScanInserter& ins) { return ins.insert_polar(grid, o, a.data(), r.data(), a.shape(0), max_range); });
 }
 
 InsertStats insert_scan_endpoints(BoundInserter& self, LogOddsGrid& grid, py::handle origin, py::handle endpoints,
@@ -88,7 +89,8 @@ InsertStats insert_scans(BoundInserter& self, LogOddsGrid& grid, py::handle orig
     check_finite(o, fn, "origins");
     check_finite(a, fn, "angles_deg");
     const Eigen::Map<const Points2> os(o.data(), o.shape(0), 2);
-    return self.run([&](ScanInserter& ins) { return ins.insert_scans(grid, os, a.data(), r.data(), a.shape(1), max_range); });
+    return self.run(
+        [&](ScanInserter& ins) { return ins.insert_scans(grid, os, a.data(), r.data(), a.shape(1), max_range); });
 }
 
 InsertStats insert_endpoint_scans(BoundInserter& self, LogOddsGrid& grid, py::handle origins, py::handle endpoints,

@@ -58,8 +58,12 @@ CellBox GridGeometry::cells_in_box(double x_min, double y_min, double x_max, dou
     // Cell i has its centre at grid coordinate i + 1/2: the cells with centres in [lo, hi] are
     // ceil(lo - 1/2) .. floor(hi - 1/2). Clipped in double, so that no bound far outside the grid
     // has to fit an int.
-    auto first = [](double q, int size) { return static_cast<int>(std::min<double>(size, std::max(0.0, std::ceil(q - 0.5)))); };
-    auto last = [](double q, int size) { return static_cast<int>(std::max(-1.0, std::min<double>(size - 1, std::floor(q - 0.5)))); };
+    auto first = [](double q, int size) {
+        return static_cast<int>(std::min<double>(size, std::max(0.0, std::ceil(q - 0.5))));
+    };
+    auto last = [](double q, int size) {
+        return static_cast<int>(std::max(-1.0, std::min<double>(size - 1, std::floor(q - 0.5))));
+    };
     CellBox box{first(grid_x(x_min), width_), first(grid_y(y_min), height_), last(grid_x(x_max), width_),
                 last(grid_y(y_max), height_)};
     if (box.empty()) box = CellBox{};

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "gridnav/beam_walk.hpp"
 #include "gridnav/direction.hpp"
@@ -46,7 +47,9 @@ struct ScanArgs {
     std::string endpoint(Eigen::Index row) const {
         return "endpoints[" + std::to_string(row) + "]" + (scan < 0 ? "" : " (scan " + std::to_string(scan) + ")");
     }
-    std::invalid_argument error(const std::string& what) const { return std::invalid_argument(std::string(fn) + ": " + what); }
+    std::invalid_argument error(const std::string& what) const {
+        return std::invalid_argument(std::string(fn) + ": " + what);
+    }
 };
 
 void check_max_range(double max_range, const char* fn) {
@@ -103,6 +106,30 @@ void check_offsets(const OffsetsView& offsets, Eigen::Index scans, Eigen::Index 
     }
 }
 
+// The distance-rule part of a beam, and the cell it ends in (or, for a distance beam, the cell of the
+// point at its length, which is its end cell give or take one).
+const Beam& distance_part(const Beam& b) { return b; }
+const Beam& distance_part(const EndpointBeam& b) { return b.beam; }
+Cell end_cell_estimate(const GridGeometry& g, const Vector2& origin, const Beam& b) {
+    return g.world_to_cell(origin.x() + b.direction.x() * b.length, origin.y() + b.direction.y() * b.length);
+}
+Cell end_cell_estimate(const GridGeometry& g, const Vector2& origin, const EndpointBeam& b) {
+    return b.beam.hit ? b.end_cell : end_cell_estimate(g, origin, b.beam);
+}
+
+// The beams of a polar scan, made as insertion reaches them. (A scan given as endpoints makes them
+// with endpoint_beam in a lambda: a functor holding references to its arguments costs the per-beam
+// walk a fifth more instructions, measured with callgrind.)
+struct PolarBeams {
+    const double* angles_deg;
+    const double* ranges;
+    double max_range;
+    Beam operator()(long long k) const {
+        const Vector2 d = direction_from_degrees(angles_deg[k]);
+        return ranges[k] <= max_range ? Beam{d, ranges[k], true} : Beam{d, max_range, false};
+    }
+};
+
 void add(InsertStats& total, const InsertStats& s) {
     total.free_updates += s.free_updates;
     total.occupied_updates += s.occupied_updates;
@@ -110,9 +137,12 @@ void add(InsertStats& total, const InsertStats& s) {
 
 }  // namespace
 
+// Always inlined into each public call: as a function of its own the per-beam loop costs an
+// instruction more per cell (measured with callgrind: +3.5 % for per-beam polar scans).
 template <class BeamSource>
-InsertStats ScanInserter::insert(LogOddsGrid& grid, const Vector2& origin, long long beam_count, double max_range,
-                                 const BeamSource& beam) {
+[[gnu::always_inline]] inline InsertStats ScanInserter::insert(LogOddsGrid& grid, const Vector2& origin,
+                                                              long long beam_count, double max_range,
+                                                              const BeamSource& beam) {
     if (mode_ == InsertMode::PerBeam) {
         const GridGeometry& g = grid.geometry();
         const float l_free = model_.l_free;
@@ -142,17 +172,24 @@ InsertStats ScanInserter::insert(LogOddsGrid& grid, const Vector2& origin, long 
         stats.occupied_updates = occupied_updates;
         return stats;
     }
-    std::vector<Beam>& beams = scratch_.beams_;
-    beams.resize(static_cast<std::size_t>(beam_count));
-    for (long long k = 0; k < beam_count; ++k) beams[k] = beam(k);
-    return insert_per_scan(grid, origin, max_range);
+    using BeamType = decltype(beam(0LL));
+    std::vector<BeamType>* beams;
+    if constexpr (std::is_same_v<BeamType, Beam>) {
+        beams = &scratch_.beams_;
+    } else {
+        beams = &scratch_.endpoint_beams_;
+    }
+    beams->resize(static_cast<std::size_t>(beam_count));
+    for (long long k = 0; k < beam_count; ++k) (*beams)[k] = beam(k);
+    return insert_per_scan(grid, origin, max_range, *beams);
 }
 
-InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& origin, double max_range) {
+template <class BeamType>
+InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& origin, double max_range,
+                                          const std::vector<BeamType>& beams) {
     using Mark = ScanScratch::Mark;
     const GridGeometry& g = grid.geometry();
     ScanScratch& s = scratch_;
-    const std::vector<Beam>& beams = s.beams_;
     const float l_free = model_.l_free;
     const float l_occ = model_.l_occ;
     float* const cells = grid.data().data();  // locals, as in the per-beam loop
@@ -184,7 +221,8 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
     // cells they visit.
     int box_x0 = oc.ix, box_x1 = oc.ix, box_y0 = oc.iy, box_y1 = oc.iy;
     double visit_bound = 0.0;
-    for (const Beam& b : beams) {
+    for (const BeamType& beam : beams) {
+        const Beam& b = distance_part(beam);
         if (!std::isfinite(b.length)) {  // an unbounded miss: the whole window
             box_x0 = wx0;
             box_x1 = wx1;
@@ -193,9 +231,7 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
             visit_bound = std::numeric_limits<double>::infinity();
             continue;
         }
-        const Cell e = b.ends_in_cell ? b.end_cell
-                                      : g.world_to_cell(origin.x() + b.direction.x() * b.length,
-                                                        origin.y() + b.direction.y() * b.length);
+        const Cell e = end_cell_estimate(g, origin, beam);
         box_x0 = std::min(box_x0, e.ix - 1);
         box_x1 = std::max(box_x1, e.ix + 1);
         box_y0 = std::min(box_y0, e.iy - 1);
@@ -215,7 +251,7 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
     // their box (few or short beams), goes through the list of the distinct cells pass 1 found.
     long long free_updates = 0, occupied_updates = 0;
     if (box_cells <= kSweepCellsPerVisit * visit_bound) {
-        for (const Beam& b : beams) {
+        for (const BeamType& b : beams) {
             walk_beam(
                 g, origin, b,
                 [&](const CellWalker& w) {
@@ -247,7 +283,7 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
         if (s.found_.size() < capacity) s.found_.resize(capacity);
         std::size_t* const found = s.found_.data();
         std::size_t distinct = 0;
-        for (const Beam& b : beams) {
+        for (const BeamType& b : beams) {
             walk_beam(
                 g, origin, b,
                 [&](const CellWalker& w) {
@@ -282,30 +318,16 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
     return stats;
 }
 
-InsertStats ScanInserter::insert_endpoints_unchecked(LogOddsGrid& grid, const Vector2& origin,
-                                                     const PointsView& endpoints, Eigen::Index first,
-                                                     Eigen::Index end, double max_range) {
-    const GridGeometry& g = grid.geometry();
-    return insert(grid, origin, end - first, max_range, [&](long long k) {
-        return endpoint_beam(g, origin, Vector2(endpoints(first + k, 0), endpoints(first + k, 1)), max_range);
-    });
-}
-
-InsertStats ScanInserter::insert_polar_unchecked(LogOddsGrid& grid, const Vector2& origin, const double* angles_deg,
-                                                 const double* ranges, long long beam_count, double max_range) {
-    return insert(grid, origin, beam_count, max_range, [&](long long k) {
-        const Vector2 d = direction_from_degrees(angles_deg[k]);
-        return ranges[k] <= max_range ? Beam{d, ranges[k], true} : Beam{d, max_range, false};
-    });
-}
-
 InsertStats ScanInserter::insert_endpoints(LogOddsGrid& grid, const Vector2& origin, const PointsView& endpoints,
                                            double max_range) {
     const ScanArgs args{"insert_scan_endpoints"};
     check_max_range(max_range, args.fn);
     check_origin(grid.geometry(), origin, args);
     check_endpoints(endpoints, 0, endpoints.rows(), args);
-    return insert_endpoints_unchecked(grid, origin, endpoints, 0, endpoints.rows(), max_range);
+    const GridGeometry& g = grid.geometry();
+    return insert(grid, origin, endpoints.rows(), max_range, [&](long long k) {
+        return endpoint_beam(g, origin, Vector2(endpoints(k, 0), endpoints(k, 1)), max_range);
+    });
 }
 
 InsertStats ScanInserter::insert_polar(LogOddsGrid& grid, const Vector2& origin, const double* angles_deg,
@@ -314,14 +336,16 @@ InsertStats ScanInserter::insert_polar(LogOddsGrid& grid, const Vector2& origin,
     check_max_range(max_range, args.fn);
     check_origin(grid.geometry(), origin, args);
     check_polar_beams(angles_deg, ranges, beam_count, args);
-    return insert_polar_unchecked(grid, origin, angles_deg, ranges, beam_count, max_range);
+    return insert(grid, origin, beam_count, max_range, PolarBeams{angles_deg, ranges, max_range});
 }
 
 InsertStats ScanInserter::insert_scans(LogOddsGrid& grid, const PointsView& origins, const double* angles_deg,
                                        const double* ranges, long long beam_count, double max_range) {
     const char* fn = "insert_scans";
     check_max_range(max_range, fn);
-    if (beam_count < 0) throw std::invalid_argument(std::string(fn) + ": beam_count must be >= 0, got " + std::to_string(beam_count));
+    if (beam_count < 0) {
+        throw std::invalid_argument(std::string(fn) + ": beam_count must be >= 0, got " + std::to_string(beam_count));
+    }
     for (Eigen::Index i = 0; i < origins.rows(); ++i) {
         const ScanArgs args{fn, i};
         check_origin(grid.geometry(), origins.row(i).transpose(), args);
@@ -329,8 +353,8 @@ InsertStats ScanInserter::insert_scans(LogOddsGrid& grid, const PointsView& orig
     }
     InsertStats total;
     for (Eigen::Index i = 0; i < origins.rows(); ++i) {
-        add(total, insert_polar_unchecked(grid, origins.row(i).transpose(), angles_deg + i * beam_count,
-                                          ranges + i * beam_count, beam_count, max_range));
+        add(total, insert(grid, origins.row(i).transpose(), beam_count, max_range,
+                          PolarBeams{angles_deg + i * beam_count, ranges + i * beam_count, max_range}));
     }
     return total;
 }
@@ -346,10 +370,14 @@ InsertStats ScanInserter::insert_endpoint_scans(LogOddsGrid& grid, const PointsV
         check_origin(grid.geometry(), origins.row(i).transpose(), args);
         check_endpoints(endpoints, offsets[i], offsets[i + 1], args);
     }
+    const GridGeometry& g = grid.geometry();
     InsertStats total;
     for (Eigen::Index i = 0; i < origins.rows(); ++i) {
-        add(total, insert_endpoints_unchecked(grid, origins.row(i).transpose(), endpoints, offsets[i], offsets[i + 1],
-                                              max_range));
+        const Vector2 origin = origins.row(i).transpose();
+        const Eigen::Index first = offsets[i];
+        add(total, insert(grid, origin, offsets[i + 1] - first, max_range, [&](long long k) {
+                return endpoint_beam(g, origin, Vector2(endpoints(first + k, 0), endpoints(first + k, 1)), max_range);
+            }));
     }
     return total;
 }

@@ -92,7 +92,8 @@ Expected expected_cells(const GridGeometry& g, const Vector2& o, const Vector2& 
     const double length = v.norm();
     const Vector2 d = length > 0 ? Vector2(v / length) : Vector2(1.0, 0.0);
     const Cell oc = g.world_to_cell(o.x(), o.y());
-    const long long steps = std::abs(static_cast<long long>(end.ix) - oc.ix) + std::abs(static_cast<long long>(end.iy) - oc.iy);
+    const long long steps =
+        std::abs(static_cast<long long>(end.ix) - oc.ix) + std::abs(static_cast<long long>(end.iy) - oc.iy);
     Expected out;
     CellWalker w(g, o.x(), o.y(), d.x(), d.y());
     bool left = false;
@@ -197,7 +198,8 @@ TEST_CASE("an endpoint exactly on a cell boundary ends in the cell the beam ente
                             off_boundary(rng, gc.oy, gc.resolution, 0.0, kCells));
             const bool on_x = axis_coin(rng) == 1;  // endpoint on a vertical boundary x = ox + k * res
             const Cell oc = g.world_to_cell(o.x(), o.y());
-            const long long k = (on_x ? oc.ix : oc.iy) + reach(rng) + (n % 2);  // +1 half the time: k = oc reachable both ways
+            // +1 every other time, so that the origin's own boundaries are drawn from both sides.
+            const long long k = (on_x ? oc.ix : oc.iy) + reach(rng) + (n % 2);
             const std::optional<double> b = boundary_coordinate(on_x ? gc.ox : gc.oy, gc.resolution, k);
             if (!b) {
                 ++no_double;
@@ -385,17 +387,17 @@ TEST_CASE("an endpoint on the grid's own edge has no end cell inside: only the c
 TEST_CASE("endpoint beams: misses keep the distance rule, hits carry their cell") {
     const GridGeometry g(100, 100, 1.0, 0.5, 0.5);
     const Vector2 o(10.0, 10.0);
-    const Beam hit = endpoint_beam(g, o, Vector2(40.5, 10.0), 50.0);
-    CHECK(hit.hit);
-    CHECK(hit.ends_in_cell);
+    const EndpointBeam hit = endpoint_beam(g, o, Vector2(40.5, 10.0), 50.0);
+    CHECK(hit.beam.hit);
+    CHECK(hit.beam.length == 30.5);
     CHECK(hit.end_cell == Cell{40, 9});
-    const Beam miss = endpoint_beam(g, o, Vector2(80.5, 10.0), 50.0);
-    CHECK(!miss.hit);
-    CHECK(!miss.ends_in_cell);
-    CHECK(miss.length == 50.0);
+    const EndpointBeam miss = endpoint_beam(g, o, Vector2(80.5, 10.0), 50.0);
+    CHECK(!miss.beam.hit);
+    CHECK(miss.beam.length == 50.0);
+    CHECK(miss.beam.direction == Vector2(1.0, 0.0));
     // Zero length: the origin's cell, whatever the direction.
-    const Beam zero = endpoint_beam(g, o, o, 50.0);
-    CHECK(zero.hit);
+    const EndpointBeam zero = endpoint_beam(g, o, o, 50.0);
+    CHECK(zero.beam.hit);
     CHECK(zero.end_cell == g.world_to_cell(o.x(), o.y()));
     LogOddsGrid grid(g);
     Points2 ends(1, 2);

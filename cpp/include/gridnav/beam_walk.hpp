@@ -1,6 +1,8 @@
 #pragma once
 // Walking one beam of a scan over the cells it measures. Scan insertion is built on it, and so is
-// anything that must visit exactly the same cells (the benchmarks' traversal floor).
+// anything that must visit exactly the same cells (the benchmarks' traversal floor). A polar beam
+// (an angle and a range) ends where its length does; a beam given by its endpoint ends in the cell
+// it enters there, decided exactly (entered_cell).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,14 +14,19 @@
 namespace gridnav {
 
 // A beam from a scan's origin: its unit direction and the length that decides its cells (the range
-// for a hit, max_range for a miss). A hit given by its endpoint also carries the cell it ends in
-// (endpoint_beam below), and then that cell, not the length, decides where the walk ends.
+// for a hit, max_range for a miss).
 struct Beam {
     Vector2 direction;
     double length;
     bool hit;
-    bool ends_in_cell = false;  // end_cell is set: walk to it by counting steps
-    Cell end_cell{};
+};
+
+// A beam of a scan given by its endpoint (endpoint_beam below): a hit also carries the cell it ends
+// in, and then that cell, not the length, decides where the walk ends. A miss is a plain Beam. A
+// type of its own, not a flag in Beam, so that polar scans compile to the walk without the test.
+struct EndpointBeam {
+    Beam beam;
+    Cell end_cell;  // for a hit: entered_cell() of the endpoint
 };
 
 // The cell a beam from `origin` enters at its endpoint `end`, decided from the endpoint's
@@ -27,8 +34,9 @@ struct Beam {
 //
 // Why not from distances: the walker's distances to cell boundaries are rounded, and so is
 // |end - origin|, so comparing them puts an endpoint that lies exactly on a cell boundary on either
-// side of it depending on the rounding of the direction (most laser endpoints in float32 at
-// centimetre cells lie on boundaries often enough to matter). Exactly: per axis,
+// side of it depending on the rounding of the direction: about half of such endpoints land in the
+// wrong cell (tests/cpp/test_endpoint_boundary.cpp counts them), and float32 laser endpoints on
+// centimetre cells land exactly on boundaries often enough for that to matter. Exactly: per axis,
 // q = (end - grid origin) / resolution as world_to_cell computes it (GridGeometry::grid_x); the index
 // is floor(q), except on a boundary (q an integer) when the beam moves toward smaller coordinates on
 // that axis (end < origin), where it enters the cell below: floor(q) - 1. A beam moving exactly
@@ -46,12 +54,12 @@ inline Cell entered_cell(const GridGeometry& g, const Vector2& origin, const Vec
 // The beam of a scan given by its endpoint: a hit ending in entered_cell() when |end - origin| <=
 // max_range, otherwise a miss cut at max_range by distance (as for a polar scan). A zero-length
 // beam ends in the origin's cell; its direction is then irrelevant.
-inline Beam endpoint_beam(const GridGeometry& g, const Vector2& origin, const Vector2& end, double max_range) {
+inline EndpointBeam endpoint_beam(const GridGeometry& g, const Vector2& origin, const Vector2& end, double max_range) {
     const Vector2 v = end - origin;
     const double length = v.norm();
     const Vector2 d = length > 0.0 ? Vector2(v / length) : Vector2(1.0, 0.0);
-    if (!(length <= max_range)) return Beam{d, max_range, false};
-    return Beam{d, length, true, true, entered_cell(g, origin, end)};
+    if (!(length <= max_range)) return EndpointBeam{Beam{d, max_range, false}, Cell{}};
+    return EndpointBeam{Beam{d, length, true}, entered_cell(g, origin, end)};
 }
 
 // True when every cell the walk can visit lies inside the grid: the beam's bounding box, widened by
@@ -65,18 +73,51 @@ inline bool beam_stays_inside(const GridGeometry& g, const Vector2& origin, cons
            std::min(origin.y(), ey) >= g.origin_y() + r && std::max(origin.y(), ey) < g.origin_y() + (g.height() - 1) * r;
 }
 
-namespace detail {
-
-// walk_beam for a beam that ends in a known cell E. The walker is a monotone 4-connected staircase,
-// so E is |E.ix - o.ix| + |E.iy - o.iy| steps from the origin's cell o: the cells before are the
-// walk's first that many, whatever the rounding of the distances. Near a float tie the walker's
-// staircase may pass beside E rather than through it; E is still the end cell, and it is never among
-// the cells before (they are fewer steps from o). Each cell of the walk stays within a cell of the
-// box from o to E, so when that box widened by one is inside the grid no step needs a bounds test.
+// Calls on_free(walker) on each cell the beam crosses before the cell it is in at its length (the
+// cells whose exit distance is <= length), then, for a hit, on_end(walker) on that cell. Cells
+// outside the grid are never visited: the walk stops where the beam leaves the grid. The origin must
+// lie inside the grid.
 template <class OnFree, class OnEnd>
-inline void walk_to_end_cell(const GridGeometry& g, const Beam& b, CellWalker& w, OnFree& on_free, OnEnd& on_end) {
+inline void walk_beam(const GridGeometry& g, const Vector2& origin, const Beam& b, OnFree&& on_free, OnEnd&& on_end) {
+    CellWalker w(g, origin.x(), origin.y(), b.direction.x(), b.direction.y());
+    if (beam_stays_inside(g, origin, b)) {
+        // The same walk without the four bounds tests of every step: most beams of a scan need none.
+        while (w.exit() <= b.length) {
+            on_free(w);
+            w.step();
+        }
+        if (b.hit) on_end(w);
+        return;
+    }
+    while (w.inside()) {
+        if (w.exit() > b.length) {
+            if (b.hit) on_end(w);
+            return;
+        }
+        on_free(w);
+        w.step();
+    }
+}
+
+// The same for a beam given by its endpoint. A miss walks as above. A hit ends in its end cell E:
+// the walker is a monotone 4-connected staircase, so E is |E.ix - o.ix| + |E.iy - o.iy| steps from
+// the origin's cell o, and the cells before it are the walk's first that many, whatever the rounding
+// of the distances. Near a float tie the walker's staircase may pass beside E rather than through it;
+// E is still the end cell, and it is never among the cells before (they are fewer steps from o).
+// Each cell of the walk stays within a cell of the box from o to E, so when that box widened by one
+// is inside the grid no step needs a bounds test. Where the walk leaves the grid it stops, and a hit
+// whose E lies outside has no end cell.
+template <class OnFree, class OnEnd>
+inline void walk_beam(const GridGeometry& g, const Vector2& origin, const EndpointBeam& eb, OnFree&& on_free,
+                      OnEnd&& on_end) {
+    const Beam& b = eb.beam;
+    if (!b.hit) {
+        walk_beam(g, origin, b, on_free, on_end);
+        return;
+    }
+    CellWalker w(g, origin.x(), origin.y(), b.direction.x(), b.direction.y());
     const Cell o = w.cell();
-    const Cell e = b.end_cell;
+    const Cell e = eb.end_cell;
     const long long steps = std::abs(static_cast<long long>(e.ix) - o.ix) + std::abs(static_cast<long long>(e.iy) - o.iy);
     if (std::min(o.ix, e.ix) >= 1 && std::max(o.ix, e.ix) <= g.width() - 2 && std::min(o.iy, e.iy) >= 1 &&
         std::max(o.iy, e.iy) <= g.height() - 2) {
@@ -95,43 +136,9 @@ inline void walk_to_end_cell(const GridGeometry& g, const Beam& b, CellWalker& w
     if (w.cell() == e) {
         on_end(w);
     } else {
-        // The rare near-tie: a walker standing in E (its centre maps back to E for any sane grid).
+        // The rare near tie: a walker standing in E (its centre maps back to E for any sane grid).
         const Vector2 c = g.cell_center(e);
         on_end(CellWalker(g, c.x(), c.y(), b.direction.x(), b.direction.y()));
-    }
-}
-
-}  // namespace detail
-
-// Calls on_free(walker) on each cell the beam crosses before its end cell, then, for a hit,
-// on_end(walker) on the end cell. The end cell is b.end_cell when the beam carries one (an endpoint,
-// see entered_cell); otherwise it is the cell the beam is in at its length, and the cells before it
-// are those whose exit distance is <= length (a polar range, and every miss). Cells outside the grid
-// are never visited: the walk stops where the beam leaves the grid. The origin must lie inside the
-// grid.
-template <class OnFree, class OnEnd>
-inline void walk_beam(const GridGeometry& g, const Vector2& origin, const Beam& b, OnFree&& on_free, OnEnd&& on_end) {
-    CellWalker w(g, origin.x(), origin.y(), b.direction.x(), b.direction.y());
-    if (b.ends_in_cell) {
-        detail::walk_to_end_cell(g, b, w, on_free, on_end);
-        return;
-    }
-    if (beam_stays_inside(g, origin, b)) {
-        // The same walk without the four bounds tests of every step: most beams of a scan need none.
-        while (w.exit() <= b.length) {
-            on_free(w);
-            w.step();
-        }
-        if (b.hit) on_end(w);
-        return;
-    }
-    while (w.inside()) {
-        if (w.exit() > b.length) {
-            if (b.hit) on_end(w);
-            return;
-        }
-        on_free(w);
-        w.step();
     }
 }
 

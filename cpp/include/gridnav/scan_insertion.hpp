@@ -54,8 +54,8 @@ struct InsertStats {
 class ScanScratch {
 public:
     std::size_t memory_bytes() const {
-        return beams_.capacity() * sizeof(Beam) + marks_.capacity() * sizeof(Mark) +
-               found_.capacity() * sizeof(std::size_t);
+        return beams_.capacity() * sizeof(Beam) + endpoint_beams_.capacity() * sizeof(EndpointBeam) +
+               marks_.capacity() * sizeof(Mark) + found_.capacity() * sizeof(std::size_t);
     }
 
 private:
@@ -63,7 +63,8 @@ private:
     // Not a character type, so that the compiler need not assume a store to a mark changes any
     // other variable of the inner loop.
     enum class Mark : std::uint8_t { None = 0, Free = 1, Occupied = 2 };  // occupied outranks free
-    std::vector<Beam> beams_;
+    std::vector<Beam> beams_;                   // a polar scan's
+    std::vector<EndpointBeam> endpoint_beams_;  // a scan's given as endpoints
     std::vector<Mark> marks_;         // window rows of a power-of-two length
     std::vector<std::size_t> found_;  // window indices of the distinct cells, in the order first reached
 };
@@ -107,12 +108,11 @@ private:
     template <class BeamSource>
     InsertStats insert(LogOddsGrid& grid, const Vector2& origin, long long beam_count, double max_range,
                        const BeamSource& beam);
-    InsertStats insert_polar_unchecked(LogOddsGrid& grid, const Vector2& origin, const double* angles_deg,
-                                       const double* ranges, long long beam_count, double max_range);
-    InsertStats insert_endpoints_unchecked(LogOddsGrid& grid, const Vector2& origin, const PointsView& endpoints,
-                                           Eigen::Index first, Eigen::Index end, double max_range);
-    // The beams are in scratch_.beams_.
-    InsertStats insert_per_scan(LogOddsGrid& grid, const Vector2& origin, double max_range);
+    // PerScan insertion of the scan's beams (Beam or EndpointBeam: a template, so that a polar scan's
+    // walk has no end-cell test in it).
+    template <class BeamType>
+    InsertStats insert_per_scan(LogOddsGrid& grid, const Vector2& origin, double max_range,
+                                const std::vector<BeamType>& beams);
 
     // Pass 2 sweeps the scan's box when it holds at most this many cells per cell visit (a swept cell
     // costs a fraction of a listed one); otherwise it lists the distinct cells. Measured with
