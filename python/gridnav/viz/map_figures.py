@@ -11,32 +11,54 @@ from matplotlib.patches import Rectangle
 from gridnav import _core
 
 
-def grid_extent(geometry: _core.GridGeometry) -> tuple[float, float, float, float]:
-    """imshow extent (left, right, bottom, top) with y growing downward, as in the assignment."""
+def grid_extent(geometry: _core.GridGeometry, y_up: bool = False) -> tuple[float, float, float, float]:
+    """imshow extent (left, right, bottom, top) in world units.
+
+    By default y grows downward, as in the assignment (draw with ``origin="upper"``); with ``y_up``
+    it grows upward, as in a metric map frame (REP 103, ROS maps, robot logs: draw with
+    ``origin="lower"``), so that row 0 of the array is at the bottom.
+    """
     ox, oy = geometry.origin
-    return (ox, ox + geometry.width * geometry.resolution, oy + geometry.height * geometry.resolution, oy)
+    x1 = ox + geometry.width * geometry.resolution
+    y1 = oy + geometry.height * geometry.resolution
+    return (ox, x1, oy, y1) if y_up else (ox, x1, y1, oy)
+
+
+def _image_origin(y_up: bool) -> str:
+    """imshow's origin for an array indexed [iy, ix]: row 0 at the top unless y grows upward."""
+    return "lower" if y_up else "upper"
+
+
+def _label_axes(ax: Axes, y_up: bool) -> None:
+    """Cells with y downward for the canonical frame; metres with y upward for a metric map."""
+    if y_up:
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+    else:
+        ax.set_xlabel("x (cells)")
+        ax.set_ylabel("y (cells, downward)")
 
 
 def plot_log_odds(ax: Axes, log_odds: np.ndarray, geometry: _core.GridGeometry,
-                  mark_occupied: bool = True) -> Axes:
+                  mark_occupied: bool = True, y_up: bool = False) -> Axes:
     """The probability map: white free, black occupied, grey unknown (p = 0.5).
 
-    A single occupied cell is far smaller than a screen pixel on a whole 1000 x 1000 map, so with
-    ``mark_occupied`` the cells with p > 0.5 are also drawn as small black squares that stay visible
-    at any zoom.
+    log_odds: (height, width) indexed [iy, ix]. A single occupied cell is far smaller than a screen
+    pixel on a whole 1000 x 1000 map, so with ``mark_occupied`` the cells with p > 0.5 are also drawn
+    as small black squares that stay visible at any zoom. ``y_up``: a metric frame, y upward and the
+    axes labelled in metres (default: the canonical frame, y downward, in cells); see grid_extent.
     """
     lo = np.asarray(log_odds, dtype=np.float64)
     p = 1.0 / (1.0 + np.exp(-lo))
-    ax.imshow(1.0 - p, cmap="gray", norm=Normalize(0.0, 1.0), extent=grid_extent(geometry),
-              origin="upper", interpolation="nearest")
+    ax.imshow(1.0 - p, cmap="gray", norm=Normalize(0.0, 1.0), extent=grid_extent(geometry, y_up),
+              origin=_image_origin(y_up), interpolation="nearest")
     if mark_occupied:
         iy, ix = np.nonzero(lo > 0)
         ox, oy = geometry.origin
         res = geometry.resolution
         ax.scatter(ox + (ix + 0.5) * res, oy + (iy + 0.5) * res, s=2.0, marker="s", c="black",
                    linewidths=0, zorder=3)
-    ax.set_xlabel("x (cells)")
-    ax.set_ylabel("y (cells, downward)")
+    _label_axes(ax, y_up)
     return ax
 
 
@@ -49,12 +71,12 @@ def plot_outlines(ax: Axes, boxes, linewidth: float = 0.8, label: str | None = N
     return ax
 
 
-def plot_occupancy(ax: Axes, occupied: np.ndarray, geometry: _core.GridGeometry) -> Axes:
-    """A binary world: black occupied, white free."""
+def plot_occupancy(ax: Axes, occupied: np.ndarray, geometry: _core.GridGeometry, y_up: bool = False) -> Axes:
+    """A binary world (height, width) indexed [iy, ix]: black occupied, white free (values in [0, 1]
+    are grey levels). ``y_up`` as in plot_log_odds."""
     ax.imshow(np.asarray(occupied, dtype=np.float64), cmap="gray_r", norm=Normalize(0.0, 1.0),
-              extent=grid_extent(geometry), origin="upper", interpolation="nearest")
-    ax.set_xlabel("x (cells)")
-    ax.set_ylabel("y (cells, downward)")
+              extent=grid_extent(geometry, y_up), origin=_image_origin(y_up), interpolation="nearest")
+    _label_axes(ax, y_up)
     return ax
 
 
