@@ -40,6 +40,9 @@ from gridnav.config import (
     load_scenario,
     parse_scenario,
 )
+from gridnav.io.loaded_map import LoadedMap
+from gridnav.io.ros_map import read_ros_map, write_ros_map
+from gridnav.io.saved_map import load_map, save_map
 from gridnav.pipelines.mapping import MappingRun, map_scans, run_mapping
 from gridnav.pipelines.planning import PlanningRun, RrtPlanner, plan, planning_grid, run_planning, shortest_path
 from gridnav.sources.scans import ScanBatch, compass_to_angle, simulated_scans
@@ -52,6 +55,7 @@ __all__ = [
     "ConfigError",
     "GridGeometry",
     "InsertStats",
+    "LoadedMap",
     "LogOddsGrid",
     "MappingRun",
     "MovingAIQuery",
@@ -79,6 +83,7 @@ __all__ = [
     "insert_scan",
     "insert_scan_endpoints",
     "insert_scans",
+    "load_map",
     "load_scenario",
     "log_odds_to_probability",
     "map_scans",
@@ -88,9 +93,12 @@ __all__ = [
     "probability_to_log_odds",
     "read_movingai_map",
     "read_movingai_scenario",
+    "read_ros_map",
     "run_mapping",
     "run_planning",
+    "save_map",
     "segment_is_free",
     "shortest_path",
     "simulated_scans",
+    "write_ros_map",
 ]
