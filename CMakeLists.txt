@@ -15,10 +15,11 @@ option(GRIDNAV_BUILD_BENCHMARKS "Build gridnav_bench and gridnav_plan_bench (nee
 # Everything comes from Debian packages: no download at configure time.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-# OMPL 1.5 (Debian 12) sets only variables; newer releases export a target, and their config file
-# also looks for Boost components that libompl-dev may not install. The package name is lower case:
-# find_package(OMPL) fails on Debian 12. gridnav calls only libompl (its nearest-neighbour
-# structures), so where no target is usable it finds the header and the library itself.
+# Debian's OMPL (1.5.2 on Debian 12, 1.6.0 on 13) sets only variables; later upstream releases
+# export a target, and their config file also looks for Boost components that libompl-dev may not
+# install. The package name is lower case: find_package(OMPL) fails on Debian 12. gridnav calls only
+# libompl (its nearest-neighbour structures), so where no target is usable it finds the header and
+# the library itself.
 find_package(ompl QUIET)
 if(TARGET ompl::ompl)
   set(GRIDNAV_OMPL_TARGET ompl::ompl)
