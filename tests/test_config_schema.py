@@ -121,7 +121,7 @@ def _subcommand(name: str):
 
 def test_the_cli_derives_its_options_from_the_schema():
     plan = _subcommand("plan")
-    dests = {a.dest for a in plan._actions} - {"help", "scenario", "out"}
+    dests = {a.dest for a in plan._actions} - {"help", "scenario", "out", "map"}
     assert dests == set(PlanningConfig.model_fields)
     choices = {a.dest: a.choices for a in plan._actions if a.choices}
     assert tuple(choices["planner"]) == PLANNERS and tuple(choices["nearest"]) == NEAREST_NEIGHBORS

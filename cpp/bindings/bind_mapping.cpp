@@ -19,6 +19,27 @@ namespace gridnav::bindings {
 
 namespace {
 
+constexpr const char* kInsertScanDoc =
+    "Insert one scan: beam angles (B,) in degrees and ranges (B,), +inf or > max_range a miss.\n"
+    "Raises ValueError for a bad origin, negative or NaN ranges, non-finite angles, wrong shapes\n"
+    "or max_range <= 0; nothing is written then.";
+
+constexpr const char* kInsertScanEndpointsDoc =
+    "Insert one scan given as beam endpoints (B, 2): a beam no longer than max_range is a hit\n"
+    "and ends in the cell it enters at its endpoint (on a cell boundary, the cell beyond it).\n"
+    "Raises ValueError like insert_scan.";
+
+constexpr const char* kInsertScansDoc =
+    "Insert S scans in one call: origins (S, 2), angles_deg (S, B), ranges (S, B); the same as S\n"
+    "insert_scan calls. Everything is validated before the first update, so a bad scan leaves\n"
+    "the grid untouched; the error names the scan.";
+
+constexpr const char* kInsertEndpointScansDoc =
+    "Insert S scans given as endpoints in one call: origins (S, 2), endpoints (N, 2) and integer\n"
+    "offsets (S + 1,): scan i's beams are endpoints[offsets[i]:offsets[i + 1]]. offsets starts at\n"
+    "0, never decreases and ends at N. The same as S insert_scan_endpoints calls, validated\n"
+    "before the first update.";
+
 py::array_t<double> to_numpy(const std::vector<double>& v) {
     py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
     std::copy(v.begin(), v.end(), out.mutable_data());
@@ -152,26 +173,13 @@ void bind_insertion(py::module_& m) {
         .def_property_readonly("scratch_bytes", &BoundInserter::scratch_bytes,
                                "Bytes of working memory kept between calls.");
 
-    def_insertion(cls, m, "insert_scan", &insert_scan,
-                  "Insert one scan: beam angles (B,) in degrees and ranges (B,), +inf or > max_range a miss.\n"
-                  "Raises ValueError for a bad origin, negative or NaN ranges, non-finite angles, wrong shapes\n"
-                  "or max_range <= 0; nothing is written then.",
+    def_insertion(cls, m, "insert_scan", &insert_scan, kInsertScanDoc,
                   py::arg("origin"), py::arg("angles_deg"), py::arg("ranges"), py::arg("max_range"));
-    def_insertion(cls, m, "insert_scan_endpoints", &insert_scan_endpoints,
-                  "Insert one scan given as beam endpoints (B, 2): a beam no longer than max_range is a hit\n"
-                  "and ends in the cell it enters at its endpoint (on a cell boundary, the cell beyond it).\n"
-                  "Raises ValueError like insert_scan.",
+    def_insertion(cls, m, "insert_scan_endpoints", &insert_scan_endpoints, kInsertScanEndpointsDoc,
                   py::arg("origin"), py::arg("endpoints"), py::arg("max_range"));
-    def_insertion(cls, m, "insert_scans", &insert_scans,
-                  "Insert S scans in one call: origins (S, 2), angles_deg (S, B), ranges (S, B); the same as S\n"
-                  "insert_scan calls. Everything is validated before the first update, so a bad scan leaves\n"
-                  "the grid untouched; the error names the scan.",
+    def_insertion(cls, m, "insert_scans", &insert_scans, kInsertScansDoc,
                   py::arg("origins"), py::arg("angles_deg"), py::arg("ranges"), py::arg("max_range"));
-    def_insertion(cls, m, "insert_endpoint_scans", &insert_endpoint_scans,
-                  "Insert S scans given as endpoints in one call: origins (S, 2), endpoints (N, 2) and integer\n"
-                  "offsets (S + 1,): scan i's beams are endpoints[offsets[i]:offsets[i + 1]]. offsets starts at\n"
-                  "0, never decreases and ends at N. The same as S insert_scan_endpoints calls, validated\n"
-                  "before the first update.",
+    def_insertion(cls, m, "insert_endpoint_scans", &insert_endpoint_scans, kInsertEndpointScansDoc,
                   py::arg("origins"), py::arg("endpoints"), py::arg("offsets"), py::arg("max_range"));
 }
 

@@ -114,6 +114,12 @@ py::array_t<typename Matrix::Scalar> matrix_array(const Matrix& m) {
     return out;
 }
 
+// A read-only property of the planner's options, as the planner resolved them.
+template <class T>
+void def_option(py::class_<RrtPlanner>& cls, const char* name, T PlannerOptions::*field, const char* doc) {
+    cls.def_property_readonly(name, [field](const RrtPlanner& p) { return p.options().*field; }, doc);
+}
+
 }  // namespace
 
 void bind_planning(py::module_& m) {
@@ -170,10 +176,10 @@ void bind_planning(py::module_& m) {
                    ", iterations=" + std::to_string(r.iterations) + ")";
         });
 
-    py::class_<RrtPlanner>(m, "RrtPlanner",
-                           "RRT / RRT* for a point robot on an OccupancyGrid, with straight edges checked by the\n"
-                           "exact traversal and OMPL's nearest-neighbour structures.")
-        .def(py::init([](const OccupancyGrid& grid, const std::string& planner, const std::string& nearest,
+    py::class_<RrtPlanner> rrt(m, "RrtPlanner",
+                               "RRT / RRT* for a point robot on an OccupancyGrid, with straight edges checked by\n"
+                               "the exact traversal and OMPL's nearest-neighbour structures.");
+    rrt.def(py::init([](const OccupancyGrid& grid, const std::string& planner, const std::string& nearest,
                          double step, double goal_bias, double goal_radius, long long max_iterations,
                          double time_limit, std::optional<bool> keep_running, std::optional<double> gamma,
                          double robot_radius, py::handle seed) {
@@ -199,21 +205,17 @@ void bind_planning(py::module_& m) {
         .def_property_readonly("planner", [](const RrtPlanner& p) { return planner_type_name(p.options().planner); },
                                "The planner's canonical name: 'rrt' or 'rrt-star'.")
         .def_property_readonly("nearest", [](const RrtPlanner& p) { return nearest_neighbors_name(p.options().nearest); },
-                               "The nearest-neighbour structure's canonical name.")
-        .def_property_readonly("step", [](const RrtPlanner& p) { return p.options().step; }, "Maximum edge length.")
-        .def_property_readonly("goal_bias", [](const RrtPlanner& p) { return p.options().goal_bias; },
-                               "Probability that a sample is the goal point.")
-        .def_property_readonly("goal_radius", [](const RrtPlanner& p) { return p.options().goal_radius; },
-                               "A vertex this close to the goal connects to it.")
-        .def_property_readonly("max_iterations", [](const RrtPlanner& p) { return p.options().max_iterations; },
-                               "The iteration budget: samples drawn at most.")
-        .def_property_readonly("time_limit", [](const RrtPlanner& p) { return p.options().time_limit_s; },
-                               "The wall-clock budget in seconds.")
-        .def_property_readonly("keep_running", [](const RrtPlanner& p) { return p.options().keep_running; },
-                               "Whether sampling goes on after the first solution (None resolved to the planner's choice).")
-        .def_property_readonly("robot_radius", [](const RrtPlanner& p) { return p.options().robot_radius; },
-                               "The radius the obstacles were inflated by.")
-        .def_property_readonly("seed", [](const RrtPlanner& p) { return p.options().seed; }, "The generator's seed.");
+                               "The nearest-neighbour structure's canonical name.");
+    // The resolved options, one read-only property each.
+    def_option(rrt, "step", &PlannerOptions::step, "Maximum edge length.");
+    def_option(rrt, "goal_bias", &PlannerOptions::goal_bias, "Probability that a sample is the goal point.");
+    def_option(rrt, "goal_radius", &PlannerOptions::goal_radius, "A vertex this close to the goal connects to it.");
+    def_option(rrt, "max_iterations", &PlannerOptions::max_iterations, "The iteration budget: samples drawn at most.");
+    def_option(rrt, "time_limit", &PlannerOptions::time_limit_s, "The wall-clock budget in seconds.");
+    def_option(rrt, "keep_running", &PlannerOptions::keep_running,
+               "Whether sampling goes on after the first solution (None resolved to the planner's choice).");
+    def_option(rrt, "robot_radius", &PlannerOptions::robot_radius, "The radius the obstacles were inflated by.");
+    def_option(rrt, "seed", &PlannerOptions::seed, "The generator's seed.");
 
     py::class_<AnyAngleOptimum>(m, "AnyAngleOptimum",
                                 "The shortest path of straight segments that segment_is_free accepts, from\n"

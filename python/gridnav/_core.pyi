@@ -423,8 +423,8 @@ class PlannerResult:
         """
 class RrtPlanner:
     """
-    RRT / RRT* for a point robot on an OccupancyGrid, with straight edges checked by the
-    exact traversal and OMPL's nearest-neighbour structures.
+    RRT / RRT* for a point robot on an OccupancyGrid, with straight edges checked by
+    the exact traversal and OMPL's nearest-neighbour structures.
     """
     def __init__(self, grid: OccupancyGrid, *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, robot_radius: typing.SupportsFloat | typing.SupportsIndex, seed: typing.Any) -> None:
         """

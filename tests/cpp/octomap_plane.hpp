@@ -1,6 +1,7 @@
 #pragma once
 // One z-plane of an octomap::OcTree of resolution 1, configured and addressed so that it is directly
-// comparable with gridnav's canonical grid (see CONVENTIONS.md and DEPENDENCY_NOTES.md).
+// comparable with gridnav's canonical grid (docs/conventions.md: cells centred on integers, so OctoMap
+// keys, whose cells start at multiples of the resolution, are taken at the point + 0.5).
 #include <octomap/OcTree.h>
 
 #include <vector>

@@ -218,7 +218,7 @@ struct Pose {
     double x, y, compass_deg;
 };
 
-// The nine poses of CONVENTIONS.md and the default tenth measurement.
+// The nine poses of docs/conventions.md and the default tenth measurement.
 const Pose kCanonicalPoses[] = {{210, 300, 90}, {210, 450, 90}, {300, 210, 180}, {450, 210, 180}, {540, 300, 270},
                                 {540, 450, 270}, {300, 540, 0},  {450, 540, 0},   {215, 215, 135}, {540, 540, 315}};
 
