@@ -1,5 +1,13 @@
-"""``gridnav plan``: plan the scenario's query; the tree-and-path picture, plan.json and, for RRT*,
-the convergence plot."""
+"""``gridnav plan``: plan the scenario's query, or a query on a map file (``--map``); the
+tree-and-path picture, plan.json and, for RRT*, the convergence plot.
+
+With ``--map`` (a ROS map_server YAML or a map.npz of ``gridnav.save_map``) the map replaces the
+scenario's world, and no scenario is read: ``--start`` and ``--goal`` are required and in the map's
+units (metres for a ROS map), options left out take the schema's defaults except ``--step`` and
+``--goal-radius``, which scale with the map's size (see ``gridnav.pipelines.map_planning``),
+``--unknown``, which is "occupied" (a real map's unobserved space is not known to be free), and
+``--occupied-above``, which is a ROS map's own occupied_thresh.
+"""
 
 from __future__ import annotations
 
@@ -10,22 +18,45 @@ import numpy as np
 
 from gridnav.cli.common import add_common, add_schema_options, changes, option_name, say, scenario_from
 from gridnav.config import PLANNER_TITLES, PlanningConfig, Scenario
-from gridnav.io.planning_files import write_planning_files
+from gridnav.io.loaded_map import LoadedMap
+from gridnav.io.planning_files import length_unit, write_planning_files
+from gridnav.io.saved_map import load_map
+from gridnav.pipelines.map_planning import map_planning_spec, run_map_planning
 from gridnav.pipelines.planning import PlanningRun, run_planning, shortest_path
-from gridnav.sources.world import build_world, check_scenario, obstacle_boxes
+from gridnav.sources.world import build_world, check_scenario
 
 PLANNING_OPTIONS = tuple(PlanningConfig.model_fields)
+# What --map decides itself: the query must be given, and the grid planned on is the map.
+MAP_QUERY = ("start", "goal")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("plan", help="plan the scenario's query: plan.png (map, tree, path) and plan.json",
+    p = sub.add_parser("plan", help="plan the scenario's query, or a query on a map file: plan.png and plan.json",
                        description="Plan with RRT or RRT* from the scenario's start to its goal (options "
-                                   "override the scenario's [planning] table). Writes DIR/plan.png, "
-                                   "DIR/plan.json and, for RRT*, DIR/plan_convergence.png. Exit code 1 when "
-                                   "no path was found within the budget.")
+                                   "override the scenario's [planning] table), or with --map on a map file. "
+                                   "Writes DIR/plan.png, DIR/plan.json and, for RRT*, DIR/plan_convergence.png. "
+                                   "Exit code 1 when no path was found within the budget.")
     add_common(p)
+    p.add_argument("--map", type=Path, default=None, metavar="FILE",
+                   help="plan on this map instead of the scenario's world: a ROS map_server YAML or a map.npz "
+                        "of gridnav.save_map. --start and --goal are then required, in the map's units (metres "
+                        "for a ROS map); --step and --goal-radius default to the schema's values scaled to the "
+                        "map's larger side over 1000, --unknown to occupied, --occupied-above to a ROS map's "
+                        "occupied_thresh")
     add_schema_options(p, PlanningConfig, PLANNING_OPTIONS)
     p.set_defaults(func=run)
+
+
+def _report(name: str, run: PlanningRun) -> None:
+    r = run.result
+    unit = " m" if length_unit(run) == "m" else ""
+    if r.solved:
+        unknown = "" if run.unknown_length is None else f", {run.unknown_length:.2f}{unit} through unknown cells"
+        say(f"plan: {name} solved: path {r.path_length:.2f}{unit} long{unknown}, {r.tree_size} vertices, "
+            f"{r.iterations} iterations in {r.elapsed_s:.2f} s (first solution after {r.first_solution_iteration} "
+            f"iterations, {r.time_to_first_solution_s:.3f} s)")
+    else:
+        say(f"plan: {name} found no path: {r.iterations} iterations in {r.elapsed_s:.2f} s ({r.stop_reason})")
 
 
 def plan_scenario(scenario: Scenario, out: Path, stem: str, log_odds: np.ndarray | None = None) -> PlanningRun:
@@ -37,25 +68,55 @@ def plan_scenario(scenario: Scenario, out: Path, stem: str, log_odds: np.ndarray
         f"up to {spec.max_iterations} iterations / {spec.time_limit:g} s")
     result = run_planning(scenario, spec, log_odds)
     r = result.result
-    if r.solved:
-        say(f"plan: {name} solved: path {r.path_length:.2f} long, {r.tree_size} vertices, {r.iterations} iterations "
-            f"in {r.elapsed_s:.2f} s (first solution after {r.first_solution_iteration} iterations, "
-            f"{r.time_to_first_solution_s:.3f} s)")
-    else:
-        say(f"plan: {name} found no path: {r.iterations} iterations in {r.elapsed_s:.2f} s ({r.stop_reason})")
+    _report(name, result)
     optimum = None
-    outlines = None
     if spec.on == "world" and spec.robot_radius == 0:
         optimum, _ = shortest_path(build_world(scenario.world), spec.start, spec.goal)
         if spec.planner == "rrt-star" and r.solved:
             say(f"plan: {name} is {100 * (r.path_length / optimum - 1):.2f} % longer than the optimum {optimum:.2f}")
-    if spec.on == "map":
-        outlines = obstacle_boxes(scenario.world)
-    write_planning_files(result, out, stem, optimum=optimum, outlines=outlines, progress=lambda m: say(f"plan: {m}"))
+    # On the mapped grid the picture shows the map's probabilities, not the ground truth.
+    write_planning_files(result, out, stem, optimum=optimum, progress=lambda m: say(f"plan: {m}"))
     return result
 
 
+def plan_map_file(loaded: LoadedMap, spec: PlanningConfig, out: Path, stem: str = "plan") -> PlanningRun:
+    """Plan ``spec``'s query on a map read from a file and write {stem}.png / .json (and the
+    convergence plot for RRT*)."""
+    name = PLANNER_TITLES[spec.planner]
+    g = loaded.geometry
+    unit = " m" if loaded.frame == "metric" else ""
+    say(f"plan: {name} on {loaded.source} ({g.width} x {g.height} cells of {g.resolution:g}{unit}, unknown cells "
+        f"{spec.unknown}) from {spec.start} to {spec.goal}, step {spec.step:g}{unit}, goal radius "
+        f"{spec.goal_radius:g}{unit}, robot radius {spec.robot_radius:g}{unit}, seed {spec.seed}, up to "
+        f"{spec.max_iterations} iterations / {spec.time_limit:g} s")
+    result = run_map_planning(loaded.grid, spec, loaded.frame, str(loaded.source))
+    _report(name, result)
+    write_planning_files(result, out, stem, progress=lambda m: say(f"plan: {m}"))
+    return result
+
+
+def run_on_map(args: argparse.Namespace) -> int:
+    """``gridnav plan --map FILE``: the checks of the command line, then plan_map_file."""
+    if args.scenario is not None:
+        raise ValueError("command line: --scenario cannot be given with --map (the map replaces the scenario)")
+    if args.on is not None:
+        raise ValueError("command line: --on cannot be given with --map (the map file is planned on)")
+    for name in MAP_QUERY:
+        if getattr(args, name) is None:
+            raise ValueError(f"command line: {option_name((name,))} is required with --map")
+    loaded = load_map(args.map)
+    loaded.check_plannable()
+    options = {k: v for k, v in changes(args, PLANNING_OPTIONS).items() if k not in MAP_QUERY}
+    spec = map_planning_spec(loaded.geometry, args.start, args.goal, loaded.default_occupied_above,
+                             "command line", option_name, **options)
+    result = plan_map_file(loaded, spec, args.out)
+    say(f"plan: files in {args.out}/")
+    return 0 if result.result.solved else 1
+
+
 def run(args: argparse.Namespace) -> int:
+    if args.map is not None:
+        return run_on_map(args)
     scenario = scenario_from(args)
     planning = changes(args, PLANNING_OPTIONS)
     scenario = scenario.replaced_in("planning", "command line", option_name, **planning)

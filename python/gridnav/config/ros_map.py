@@ -14,11 +14,12 @@ The keys are map_server's (ROS 1 ``map_server``, ROS 2 ``nav2_map_server``)::
 
 from __future__ import annotations
 
-from typing import Annotated, Literal, get_args
+from typing import Annotated, Any, Literal, get_args
 
-from pydantic import Field, model_validator
+from pydantic import Field, ValidationInfo, field_validator
 
-from gridnav.config.planner_settings import StrictModel
+from gridnav.config.errors import ConfigError, suggestion
+from gridnav.config.planner_settings import StrictModel, validated
 
 RosMapMode = Literal["trinary", "scale", "raw"]
 ROS_MAP_MODES: tuple[str, ...] = get_args(RosMapMode)
@@ -40,12 +41,13 @@ class RosMapYaml(StrictModel):
     free_thresh: Threshold = Field(description="a pixel is free when its probability is below this")
     mode: RosMapMode = Field("trinary", description="trinary, scale or raw")
 
-    @model_validator(mode="after")
-    def _thresholds_in_order(self) -> "RosMapYaml":
-        if not self.free_thresh < self.occupied_thresh:
-            raise ValueError(f"needs free_thresh < occupied_thresh, got free_thresh {self.free_thresh:g} and "
-                             f"occupied_thresh {self.occupied_thresh:g}")
-        return self
+    @field_validator("free_thresh")
+    @classmethod
+    def _below_occupied_thresh(cls, free_thresh: float, info: ValidationInfo) -> float:
+        occupied_thresh = info.data.get("occupied_thresh")  # absent when it failed its own check
+        if occupied_thresh is not None and not free_thresh < occupied_thresh:
+            raise ValueError(f"must be below occupied_thresh {occupied_thresh:g}, got {free_thresh:g}")
+        return free_thresh
 
     @property
     def yaw(self) -> float:
@@ -53,4 +55,16 @@ class RosMapYaml(StrictModel):
         return self.origin[2]
 
 
-__all__ = ["ROS_MAP_MODES", "RosMapMode", "RosMapYaml"]
+def ros_map_yaml(document: Any, source: str) -> RosMapYaml:
+    """The keys of a YAML document (what ``yaml.safe_load`` returned) validated; ConfigError naming
+    ``source`` and the key otherwise (a misspelt key with the nearest valid name)."""
+    names = list(RosMapYaml.model_fields)
+    if not isinstance(document, dict):
+        raise ConfigError(f"{source}: expected the keys {', '.join(names)}, got {type(document).__name__}")
+    for key in document:
+        if key not in RosMapYaml.model_fields:
+            raise ConfigError(f"{source}: {key} is not a known key{suggestion(str(key), names)}")
+    return validated(RosMapYaml, document, source)
+
+
+__all__ = ["ROS_MAP_MODES", "RosMapMode", "RosMapYaml", "ros_map_yaml"]

@@ -5,11 +5,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal, get_args
+from typing import Any, Literal, get_args
+
+import numpy as np
 
 from gridnav import _core
 from gridnav.config.choices import UNKNOWN_POLICIES
 from gridnav.config.ros_map import RosMapYaml
+from gridnav.pipelines.map_planning import map_planning_spec, run_map_planning
+from gridnav.pipelines.planning import PlanningRun
 
 MapFrame = Literal["image", "metric"]
 # "image": y grows downward and headings are compass degrees (the canonical scene, its figures);
@@ -46,24 +50,45 @@ class LoadedMap:
     @property
     def default_occupied_above(self) -> float:
         """The probability above which a cell is occupied for planning: a ROS map's own
-        occupied_thresh (map_server's rule), otherwise 0.5."""
-        return self.ros.occupied_thresh if self.ros is not None else 0.5
+        occupied_thresh (map_server's rule; just below 1 for a threshold of 1, which nothing
+        exceeds), otherwise 0.5."""
+        if self.ros is None:
+            return 0.5
+        return min(self.ros.occupied_thresh, float(np.nextafter(1.0, 0.0)))
+
+    def check_plannable(self) -> None:
+        """Raise ValueError for a ROS map whose origin has a nonzero yaw: the grid's axes would be
+        rotated against the map frame, and gridnav's planner works in the grid's axes only."""
+        if self.yaw != 0.0:
+            raise ValueError(f"{self.source}: origin yaw is {self.yaw:g} rad; gridnav plans only on maps with "
+                             f"yaw 0 (a rotated map's cells are not aligned with the map frame's axes)")
 
     def occupancy(self, unknown: str = "occupied", occupied_above: float | None = None) -> _core.OccupancyGrid:
         """The binary grid to plan on: occupied where p > ``occupied_above`` (default
         ``default_occupied_above``), cells still at the prior ``unknown`` ("occupied", the safe
         choice on a real map, or "free").
 
-        Raises ValueError for a ROS map whose origin has a nonzero yaw: the grid's axes would be
-        rotated against the map frame, and gridnav's planner works in the grid's axes only.
+        Raises ValueError for a ROS map whose origin has a nonzero yaw (see check_plannable).
         """
         if unknown not in UNKNOWN_POLICIES:
             raise ValueError(f"LoadedMap.occupancy: unknown must be one of {UNKNOWN_POLICIES}, got {unknown!r}")
-        if self.yaw != 0.0:
-            raise ValueError(f"{self.source}: origin yaw is {self.yaw:g} rad; gridnav plans only on maps with "
-                             f"yaw 0 (a rotated map's cells are not aligned with the map frame's axes)")
+        self.check_plannable()
         threshold = self.default_occupied_above if occupied_above is None else occupied_above
         return _core.OccupancyGrid.from_log_odds(self.grid, threshold, unknown)
+
+    def plan(self, start, goal, **options: Any) -> PlanningRun:
+        """Plan from ``start`` to ``goal`` ((x, y) in the map's units: metres for a ROS map) on this map.
+
+        options: PlanningConfig's keys but start, goal and on (planner, seed, step, goal_radius,
+        robot_radius, unknown, occupied_above, ...). Defaults: unknown "occupied",
+        occupied_above ``default_occupied_above``, step and goal radius scaled to the map's size
+        (see gridnav.pipelines.map_planning). The PlanningRun keeps the grid's log-odds and the
+        path's ``unknown_length``. Raises ValueError for a bad option, a start or goal that is not
+        on a free cell, or a map with a nonzero yaw.
+        """
+        self.check_plannable()
+        spec = map_planning_spec(self.geometry, start, goal, self.default_occupied_above, "LoadedMap.plan", **options)
+        return run_map_planning(self.grid, spec, self.frame, str(self.source))
 
 
 __all__ = ["MAP_FRAMES", "LoadedMap", "MapFrame"]

@@ -23,9 +23,19 @@ def _number(value: float | None) -> float | None:
     return None if value is None or not math.isfinite(value) else float(value)
 
 
+def length_unit(run: PlanningRun) -> str:
+    """The unit of lengths: metres on a metric map (a ROS map), else the world's units (cells)."""
+    return "m" if run.frame == "metric" else "cells"
+
+
 def plan_summary(run: PlanningRun) -> dict[str, Any]:
     """What plan.json holds: the outcome first, then the settings. Coordinates are the scenario's
-    world coordinates (for the canonical map, the assignment's cell indices: x right, y down)."""
+    world coordinates (for the canonical map, the assignment's cell indices: x right, y down), or
+    the map's (metres, y up, for a ROS map).
+
+    Planning on a mapped grid adds ``occupied_above``, ``unknown`` and ``unknown_length`` (the
+    length of the path inside cells never observed); planning on a map file adds ``map`` (the file)
+    and ``frame``. Planning on the world writes none of them, so its file is what it always was."""
     r, s = run.result, run.spec
     summary: dict[str, Any] = {
         "status": r.status,
@@ -56,6 +66,11 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
     if s.on == "map":
         summary["occupied_above"] = s.occupied_above
         summary["unknown"] = s.unknown
+        if run.unknown_length is not None:
+            summary["unknown_length"] = run.unknown_length
+    if run.map_file is not None:
+        summary["map"] = run.map_file
+        summary["frame"] = run.frame
     return summary
 
 
@@ -68,19 +83,30 @@ def summary_json(summary: dict[str, Any]) -> str:
 def plan_title(run: PlanningRun) -> str:
     r, s = run.result, run.spec
     name = PLANNER_TITLES[s.planner]
-    where = "ground truth" if s.on == "world" else f"mapped grid, unknown = {s.unknown}"
+    where = "the ground truth" if s.on == "world" else f"the mapped grid, unknown = {s.unknown}"
+    if run.map_file is not None:
+        where = f"{Path(run.map_file).name}, unknown = {s.unknown}"
+    unit = " m" if length_unit(run) == "m" else ""
     if r.solved:
-        outcome = f"path {r.path_length:.2f} long"
+        outcome = f"path {r.path_length:.2f}{unit} long"
+        if run.unknown_length is not None:
+            outcome += f", {run.unknown_length:.2f}{unit} of it through unknown cells"
     else:
         outcome = "no path within the budget"
-    return (f"{name} on the {where}: {outcome}\n{r.tree_size} vertices, {r.iterations} iterations, "
-            f"step {s.step:g}, goal bias {s.goal_bias:g}, seed {s.seed}")
+    stats = (f"{r.tree_size} vertices, {r.iterations} iterations, step {s.step:g}{unit}, "
+             f"goal bias {s.goal_bias:g}, seed {s.seed}")
+    if run.map_file is not None:  # a file name and the unknown length: one more line
+        return f"{name} on {where}\n{outcome}\n{stats}"
+    return f"{name} on {where}: {outcome}\n{stats}"
 
 
 def write_planning_files(run: PlanningRun, out_dir: Path, stem: str = "plan", optimum: float | None = None,
                          outlines: np.ndarray | None = None,
                          progress: Callable[[str], None] | None = None) -> list[Path]:
     """Write ``{stem}.png`` (map, tree, path), ``{stem}.json`` and, for RRT*, ``{stem}_convergence.png``.
+
+    On a mapped grid (``run.log_odds``) the picture shows the map's probabilities under the tree; on
+    a metric map (a ROS map) y grows upward and the axes are in metres.
 
     optimum: the exact shortest length, drawn as the convergence plot's reference line (None: none).
     outlines: boxes (R, 4) drawn dashed over the map, e.g. the true obstacles when planning on a map.
@@ -89,8 +115,10 @@ def write_planning_files(run: PlanningRun, out_dir: Path, stem: str = "plan", op
     r, s = run.result, run.spec
     written = []
     path = out_dir / f"{stem}.png"
+    metric = length_unit(run) == "m"
     fig = plan_figure(run.occupied, run.geometry, r.nodes, r.parents, r.path, s.start, s.goal, s.goal_radius,
-                      plan_title(run), inflated=run.inflated if s.robot_radius > 0 else None, outlines=outlines)
+                      plan_title(run), inflated=run.inflated if s.robot_radius > 0 else None, outlines=outlines,
+                      log_odds=run.log_odds, y_up=metric, unit="m" if metric else "")
     save_figure(fig, path)
     written.append(path)
     if progress is not None:
@@ -98,7 +126,8 @@ def write_planning_files(run: PlanningRun, out_dir: Path, stem: str = "plan", op
     if s.planner == "rrt-star":
         path = out_dir / f"{stem}_convergence.png"
         title = f"RRT*: best path length, seed {s.seed}"
-        save_figure(convergence_figure(r.improvements, r.iterations, r.elapsed_s, optimum, title), path)
+        save_figure(convergence_figure(r.improvements, r.iterations, r.elapsed_s, optimum, title, length_unit(run)),
+                    path)
         written.append(path)
         if progress is not None:
             progress(f"wrote {path.name}")

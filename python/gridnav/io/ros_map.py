@@ -53,7 +53,7 @@ from PIL import Image, UnidentifiedImageError
 
 from gridnav import _core
 from gridnav.config.planner_settings import validated
-from gridnav.config.ros_map import RosMapYaml
+from gridnav.config.ros_map import RosMapYaml, ros_map_yaml
 from gridnav.io.atomic import atomic_write
 from gridnav.io.loaded_map import LoadedMap
 
@@ -92,10 +92,7 @@ def read_ros_map_yaml(yaml_path: str | os.PathLike[str]) -> RosMapYaml:
         where = f"line {mark.line + 1}: " if mark is not None else ""
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise ValueError(f"{path}: not valid YAML: {where}{problem}") from None
-    if not isinstance(document, dict):
-        raise ValueError(f"{path}: expected map_server keys (image, resolution, origin, negate, occupied_thresh, "
-                         f"free_thresh), got {type(document).__name__}")
-    return validated(RosMapYaml, document, str(path))
+    return ros_map_yaml(document, str(path))
 
 
 def image_path(yaml_path: str | os.PathLike[str], spec: RosMapYaml) -> Path:
@@ -115,7 +112,7 @@ def read_image(path: Path, source: str) -> tuple[np.ndarray, np.ndarray]:
             if kind not in IMAGE_FORMATS:
                 raise ValueError(f"{source}: image: {path} is {kind or 'an unknown'} format, expected PGM or PNG")
             if img.mode not in _MODES:
-                raise ValueError(f"{source}: image: {path} has pixel mode {img.mode} (e.g. 16 bits per pixel), "
+                raise ValueError(f"{source}: image: {path} has pixel mode {img.mode} (more than 8 bits per pixel?), "
                                  f"expected an 8-bit grey or colour image")
             img.load()
             pixels = np.asarray(img.convert(_MODES[img.mode]))

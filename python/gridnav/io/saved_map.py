@@ -105,8 +105,25 @@ def load_saved_map(path: str | os.PathLike[str]) -> LoadedMap:
     source = Path(path)
     if not source.is_file():
         raise FileNotFoundError(f"{source}: no such map file")
+    # Opened here rather than by np.load, which leaves its file open when the archive is unreadable.
+    with open(source, "rb") as file:
+        arrays = _read_arrays(file, source)
+    log_odds, origin, resolution, prior, clamp_min, clamp_max, frame, levels = arrays
     try:
-        archive = np.load(source, allow_pickle=False)
+        geometry = _core.GridGeometry(log_odds.shape[1], log_odds.shape[0], resolution, tuple(origin.tolist()))
+        grid = _core.LogOddsGrid(geometry, prior, clamp_min, clamp_max)
+        model = _core.SensorModel(*levels) if levels else None
+    except ValueError as exc:
+        raise ValueError(f"{source}: {exc}") from None
+    grid.log_odds[...] = log_odds
+    return LoadedMap(grid=grid, model=model, frame=frame, source=source)
+
+
+def _read_arrays(file, source: Path) -> tuple:
+    """The checked contents of the open map.npz ``file``: (log_odds, origin, resolution, prior,
+    clamp_min, clamp_max, frame, [l_occ, l_free] or [])."""
+    try:
+        archive = np.load(file, allow_pickle=False)
     except (zipfile.BadZipFile, zlib.error, EOFError, OSError, ValueError) as exc:
         raise ValueError(f"{source}: not a gridnav map.npz (a numpy .npz archive is expected; {exc})") from None
     if not isinstance(archive, np.lib.npyio.NpzFile):
@@ -131,7 +148,8 @@ def load_saved_map(path: str | os.PathLike[str]) -> LoadedMap:
         if origin.shape != (2,) or origin.dtype.kind != "f" or not np.all(np.isfinite(origin)):
             raise ValueError(f"{source}: key 'origin' must be 2 finite numbers, got {origin.dtype} {origin.shape}")
         resolution = _scalar(archive, "resolution", source)
-        prior, clamp_min, clamp_max = (_scalar(archive, k, source) for k in ("prior_log_odds", "clamp_min", "clamp_max"))
+        prior, clamp_min, clamp_max = (_scalar(archive, key, source)
+                                       for key in ("prior_log_odds", "clamp_min", "clamp_max"))
         frame = _member(archive, "frame", source)
         if frame.shape != () or frame.dtype.kind != "U" or str(frame) not in MAP_FRAMES:
             raise ValueError(f"{source}: key 'frame' must be one of {MAP_FRAMES}, got {frame!r}")
@@ -140,14 +158,7 @@ def load_saved_map(path: str | os.PathLike[str]) -> LoadedMap:
             missing = next(k for k in MODEL_KEYS if k not in keys)
             raise ValueError(f"{source}: missing key {missing!r} (l_occ and l_free come together, or neither)")
         levels = [_scalar(archive, k, source) for k in present]
-    try:
-        geometry = _core.GridGeometry(log_odds.shape[1], log_odds.shape[0], resolution, tuple(origin.tolist()))
-        grid = _core.LogOddsGrid(geometry, prior, clamp_min, clamp_max)
-        model = _core.SensorModel(*levels) if levels else None
-    except ValueError as exc:
-        raise ValueError(f"{source}: {exc}") from None
-    grid.log_odds[...] = log_odds
-    return LoadedMap(grid=grid, model=model, frame=str(frame), source=source)
+    return log_odds, origin, resolution, prior, clamp_min, clamp_max, str(frame), levels
 
 
 def load_map(path: str | os.PathLike[str]) -> LoadedMap:

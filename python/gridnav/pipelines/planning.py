@@ -10,6 +10,7 @@ import numpy as np
 
 from gridnav import _core
 from gridnav.config import PlannerSettings, PlanningConfig, Scenario, planner_settings
+from gridnav.pipelines.unknown_length import unknown_length
 from gridnav.sources.sensor import new_log_odds_grid
 from gridnav.sources.world import build_world, check_point_free, check_scenario
 
@@ -48,6 +49,12 @@ class PlanningRun:
               radius of an occupied cell); equal to ``occupied`` without a robot radius.
     spec:     the settings used; keep_running and gamma as the planner resolved them (gamma is None
               for RRT).
+    Planning on a mapped grid (``spec.on == "map"``) also keeps:
+    log_odds:       float32 (height, width), the mapped grid planned on (None on the world).
+    unknown_length: the length of the path inside cells never observed (see unknown_length; None on
+                    the world, 0 without a path).
+    frame:          "image" (y down, the canonical scene) or "metric" (y up, a ROS map).
+    map_file:       the map file planned on, for a map read from a file (None otherwise).
     """
 
     result: _core.PlannerResult
@@ -57,6 +64,10 @@ class PlanningRun:
     keep_running: bool
     gamma: float | None
     geometry: _core.GridGeometry
+    log_odds: np.ndarray | None = None
+    unknown_length: float | None = None
+    frame: str = "image"
+    map_file: str | None = None
 
 
 def planning_grid(scenario: Scenario, spec: PlanningConfig, log_odds: np.ndarray | None = None) -> _core.OccupancyGrid:
@@ -67,13 +78,19 @@ def planning_grid(scenario: Scenario, spec: PlanningConfig, log_odds: np.ndarray
     """
     if spec.on == "world":
         return build_world(scenario.world)
+    return _core.OccupancyGrid.from_log_odds(mapped_grid(scenario, log_odds), spec.occupied_above, spec.unknown)
+
+
+def mapped_grid(scenario: Scenario, log_odds: np.ndarray | None = None) -> _core.LogOddsGrid:
+    """The scenario's mapped grid holding ``log_odds`` (float32 (height, width)); without it the
+    scenario's mapping is run first and its final map used."""
     if log_odds is None:
         from gridnav.pipelines.mapping import run_mapping
 
         log_odds = run_mapping(scenario, snapshot_every=0).log_odds[-1]
     grid = new_log_odds_grid(scenario)
     grid.log_odds[...] = log_odds
-    return _core.OccupancyGrid.from_log_odds(grid, spec.occupied_above, spec.unknown)
+    return grid
 
 
 def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
@@ -89,7 +106,9 @@ def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
     world = check_scenario(scenario)
     for name, point in (("planning.start", spec.start), ("planning.goal", spec.goal)):
         check_point_free(world, *point, name)
-    grid = planning_grid(scenario, spec, log_odds)
+    mapped = mapped_grid(scenario, log_odds) if spec.on == "map" else None
+    grid = (build_world(scenario.world) if mapped is None
+            else _core.OccupancyGrid.from_log_odds(mapped, spec.occupied_above, spec.unknown))
     planner = RrtPlanner(grid, spec.settings())
     try:
         result = planner.plan(spec.start, spec.goal)
@@ -105,6 +124,8 @@ def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
         keep_running=planner.keep_running,
         gamma=planner.gamma if spec.planner == "rrt-star" else None,
         geometry=grid.geometry,
+        log_odds=None if mapped is None else mapped.log_odds.copy(),
+        unknown_length=None if mapped is None else unknown_length(mapped, result.path),
     )
 
 
@@ -115,4 +136,5 @@ def shortest_path(grid: _core.OccupancyGrid, start, goal) -> tuple[float, np.nda
     return float(optimum.length), np.asarray(optimum.path).reshape(-1, 2)
 
 
-__all__ = ["PlannerSettings", "PlanningRun", "RrtPlanner", "plan", "planning_grid", "run_planning", "shortest_path"]
+__all__ = ["PlannerSettings", "PlanningRun", "RrtPlanner", "mapped_grid", "plan", "planning_grid", "run_planning",
+           "shortest_path"]
