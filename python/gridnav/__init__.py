@@ -45,6 +45,7 @@ from gridnav.io.ros_map import read_ros_map, write_ros_map
 from gridnav.io.saved_map import load_map, save_map
 from gridnav.pipelines.mapping import MappingRun, map_scans, run_mapping
 from gridnav.pipelines.planning import PlanningRun, RrtPlanner, plan, planning_grid, run_planning, shortest_path
+from gridnav.pipelines.unknown_length import unknown_length
 from gridnav.sources.scans import ScanBatch, compass_to_angle, simulated_scans
 from gridnav.sources.world import build_world, check_scenario
 
@@ -100,5 +101,6 @@ __all__ = [
     "segment_is_free",
     "shortest_path",
     "simulated_scans",
+    "unknown_length",
     "write_ros_map",
 ]
