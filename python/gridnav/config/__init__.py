@@ -1,6 +1,7 @@
 """Configuration: the schema of scenarios and planner settings, with one set of defaults shared by
 the Python API, the CLI and scenario files. Pure data: this layer does not import the core."""
 
+from gridnav.config.carmen import CarmenMappingConfig
 from gridnav.config.choices import (
     INSERT_MODES,
     NEAREST_NEIGHBORS,
@@ -24,6 +25,7 @@ from gridnav.config.scenario import (
 from gridnav.config.scenario_file import load_scenario, parse_scenario
 
 __all__ = [
+    "CarmenMappingConfig",
     "ConfigError",
     "INSERT_MODES",
     "MappingConfig",

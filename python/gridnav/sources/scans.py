@@ -22,7 +22,9 @@ class ScanBatch:
     """Scans ``first`` .. ``first + len(origins) - 1`` of a run, B beams each.
 
     origins: float64 (S, 2); angles_deg: float64 (S, B) in gridnav's convention; ranges: float64
-    (S, B), +inf for a miss; poses: float64 (S, 3) as x, y, compass heading (for pictures).
+    (S, B), +inf for a miss; poses: float64 (S, 3), for pictures, in the source's frame: x, y,
+    compass heading in degrees for the canonical scene (``simulated_scans``); x, y in metres and
+    theta in radians counter-clockwise from +x (REP 103) for a robot log (``carmen_scans``).
     """
 
     first: int
