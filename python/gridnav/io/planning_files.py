@@ -95,7 +95,7 @@ def plan_title(run: PlanningRun) -> str:
         outcome = "no path within the budget"
     stats = (f"{r.tree_size} vertices, {r.iterations} iterations, step {s.step:g}{unit}, "
              f"goal bias {s.goal_bias:g}, seed {s.seed}")
-    if run.map_file is not None:  # a file name and the unknown length: one more line
+    if run.unknown_length is not None:  # on a map the unknown length makes the line too long: one more
         return f"{name} on {where}\n{outcome}\n{stats}"
     return f"{name} on {where}: {outcome}\n{stats}"
 
