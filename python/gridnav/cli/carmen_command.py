@@ -1,0 +1,68 @@
+"""``gridnav carmen LOG --out DIR``: map a CARMEN laser log in metres; map.png, map.npz, map.yaml + map.pgm.
+
+The log is read twice, streaming: once for the poses (to size the grid), once for the scans. A
+progress bar (tqdm) counts the scans inserted on stderr when stderr is a terminal, and is left out
+otherwise (a pipe or a log file gets only the one-line messages).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from tqdm import tqdm
+
+from gridnav.cli.common import add_schema_options, changes, option_name, say
+from gridnav.config import CarmenMappingConfig
+from gridnav.config.carmen import CARMEN_OPTIONS
+from gridnav.config.planner_settings import validated
+from gridnav.io.carmen_map_files import write_carmen_map_files
+from gridnav.pipelines.carmen_mapping import map_carmen_log
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("carmen", help="map a CARMEN laser log in metres: map.png, map.npz, map.yaml + map.pgm",
+                       description="Map the FLASER and ROBOTLASER1 scans of a CARMEN log (plain or gzipped) into "
+                                   "a grid sized from its poses (their bounding box plus max range plus margin). "
+                                   "Writes DIR/map.png (probabilities, y up, metres), DIR/map.npz (the grid, "
+                                   "for gridnav.load_map) and DIR/map.yaml + DIR/map.pgm (a ROS map_server map).")
+    p.add_argument("log", type=Path, metavar="LOG", help="the CARMEN log (.log or .log.gz)")
+    p.add_argument("--out", type=Path, required=True, help="folder for the map files")
+    add_schema_options(p, CarmenMappingConfig, CARMEN_OPTIONS)
+    p.set_defaults(func=run)
+
+
+class ScanProgress:
+    """tqdm's bar of scans inserted, on stderr; disabled when stderr is not a terminal."""
+
+    def __init__(self) -> None:
+        self.bar = tqdm(unit="scan", desc="gridnav: carmen", file=sys.stderr, disable=None, leave=False,
+                        dynamic_ncols=True)
+
+    def __call__(self, done: int, total: int | None) -> None:
+        if total is not None and self.bar.total != total:
+            self.bar.total = total
+        self.bar.update(done - self.bar.n)
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def run(args: argparse.Namespace) -> int:
+    config = validated(CarmenMappingConfig, changes(args, CARMEN_OPTIONS), "command line", option_name)
+    progress = ScanProgress()
+    try:
+        result = map_carmen_log(args.log, config, progress)
+    finally:
+        progress.close()
+    g = result.geometry
+    ox, oy = g.origin
+    say(f"carmen: {args.log}: {result.report.summary()}")
+    say(f"carmen: {result.survey.scans} scans mapped in {result.elapsed_s:.2f} s ({config.mode}, max range "
+        f"{config.max_range:g} m, readings >= {config.no_return:g} m no-return misses) into {g.width} x {g.height} "
+        f"cells of {g.resolution:g} m ({g.width * g.resolution:.1f} x {g.height * g.resolution:.1f} m from "
+        f"({ox:.2f}, {oy:.2f}), {result.grid.memory_bytes / 1e6:.1f} MB)")
+    write_carmen_map_files(result, args.out, progress=lambda m: say(f"carmen: {m}"))
+    say(f"carmen: files in {args.out}/")
+    return 0
