@@ -32,6 +32,7 @@ from gridnav._core import (
     segment_is_free,
 )
 from gridnav.config import (
+    CarmenMappingConfig,
     ConfigError,
     PlannerSettings,
     PlanningConfig,
@@ -40,12 +41,15 @@ from gridnav.config import (
     load_scenario,
     parse_scenario,
 )
+from gridnav.io.carmen import read_carmen_log
 from gridnav.io.loaded_map import LoadedMap
 from gridnav.io.ros_map import read_ros_map, write_ros_map
 from gridnav.io.saved_map import load_map, save_map
+from gridnav.pipelines.carmen_mapping import CarmenMap, map_carmen_log
 from gridnav.pipelines.mapping import MappingRun, map_scans, run_mapping
 from gridnav.pipelines.planning import PlanningRun, RrtPlanner, plan, planning_grid, run_planning, shortest_path
 from gridnav.pipelines.unknown_length import unknown_length
+from gridnav.sources.carmen_scans import carmen_scans
 from gridnav.sources.scans import ScanBatch, compass_to_angle, simulated_scans
 from gridnav.sources.world import build_world, check_scenario
 
@@ -53,6 +57,8 @@ __version__ = "0.1.0"
 
 __all__ = [
     "BeamFan",
+    "CarmenMap",
+    "CarmenMappingConfig",
     "ConfigError",
     "GridGeometry",
     "InsertStats",
@@ -73,6 +79,7 @@ __all__ = [
     "SensorModel",
     "any_angle_optimum",
     "build_world",
+    "carmen_scans",
     "cast_ray",
     "check_scenario",
     "compass_to_angle",
@@ -87,11 +94,13 @@ __all__ = [
     "load_map",
     "load_scenario",
     "log_odds_to_probability",
+    "map_carmen_log",
     "map_scans",
     "parse_scenario",
     "plan",
     "planning_grid",
     "probability_to_log_odds",
+    "read_carmen_log",
     "read_movingai_map",
     "read_movingai_scenario",
     "read_ros_map",

@@ -7,10 +7,12 @@ import argparse
 from gridnav.cli.common import add_common, add_schema_options, option_name, say, scenario_from
 from gridnav.cli.map_command import map_scenario
 from gridnav.cli.plan_command import plan_scenario
-from gridnav.config import PLANNERS, MappingConfig
+from gridnav.config import MappingConfig
 from gridnav.sources.world import check_scenario
 
 RUN_OPTIONS = ("extra_pose",)
+# The assignment's planners: RRT as in its pseudo-code, and RRT* continuing to improve.
+RUN_PLANNERS = ("rrt", "rrt-star")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -31,7 +33,7 @@ def run(args: argparse.Namespace) -> int:
         say("plan: the scenario has no [planning] table: no planning")
         return 0
     code = 0
-    for planner in PLANNERS:
+    for planner in RUN_PLANNERS:
         stem = "plan_" + planner.replace("-", "_")
         with_planner = scenario.replaced_in("planning", "command line", option_name, planner=planner)
         result = plan_scenario(with_planner, args.out, stem, mapping.grid.log_odds)

@@ -23,7 +23,8 @@ class MappingRun:
 
     grid:     the final map (the core's LogOddsGrid; ``grid.log_odds`` is a zero-copy view).
     log_odds: float32 (K, height, width), the map after each kept step, indexed [k, iy, ix]; the last
-              one is the final map.
+              one is the final map. With one kept map (the final one) it is a zero-copy view of
+              ``grid.log_odds``; with more, a copy.
     steps:    int64 (K,), the 1-based scan count after which each map was kept.
     poses:    float64 (S, 3), x, y, compass heading of every scan.
     angles:   float64 (K, B), the beam angles of the scan of each kept step (degrees from +x toward +y).
@@ -80,7 +81,8 @@ def map_scans(grid: _core.LogOddsGrid, inserter: _core.ScanInserter, batches: It
             inserter.insert_scans(grid, batch.origins[start:end], batch.angles_deg[start:end],
                                   batch.ranges[start:end], max_range)
             if keep[end - 1]:
-                snapshots.append(grid.log_odds.copy())
+                # The final map is the grid itself: a view, so that a long log costs one grid.
+                snapshots.append(grid.log_odds if done + end == total else grid.log_odds.copy())
                 steps.append(done + end)
                 angles.append(batch.angles_deg[end - 1])
                 ranges.append(batch.ranges[end - 1])
@@ -91,11 +93,12 @@ def map_scans(grid: _core.LogOddsGrid, inserter: _core.ScanInserter, batches: It
     if batch is None or done == 0:
         raise ValueError("map_scans: there are no scans to insert")
     if steps[-1:] != [done]:  # the run's length was not known: keep the final map
-        snapshots.append(grid.log_odds.copy())
+        snapshots.append(grid.log_odds)
         steps.append(done)
         angles.append(batch.angles_deg[-1])
         ranges.append(batch.ranges[-1])
-    return np.stack(snapshots), np.array(steps, dtype=np.int64), np.concatenate(poses), np.stack(angles), np.stack(ranges)
+    kept = snapshots[0][None] if len(snapshots) == 1 else np.stack(snapshots)
+    return kept, np.array(steps, dtype=np.int64), np.concatenate(poses), np.stack(angles), np.stack(ranges)
 
 
 def run_mapping(scenario: Scenario, snapshot_every: int | None = None,
