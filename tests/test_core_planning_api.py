@@ -215,7 +215,7 @@ def test_the_module_level_plan_function_is_gone():
 
 
 def test_the_canonical_names_come_from_the_core():
-    assert _core.PLANNERS == ("rrt", "rrt-star")
+    assert _core.PLANNERS == ("rrt", "rrt-star", "rrt-connect")
     assert _core.NEAREST_NEIGHBORS == ("gnat", "sqrt-approx", "linear")
 
 
@@ -242,6 +242,7 @@ def test_none_means_the_planners_own_choice(world):
     assert not _core.RrtPlanner(world, **OPTIONS).keep_running
     star = _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-star"})
     assert star.keep_running
+    assert not _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-connect"}).keep_running
     assert star.gamma == pytest.approx(_core.default_rrt_star_gamma(star.free_area))
     assert _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-star", "gamma": 500.0}).gamma == 500.0
     assert _core.RrtPlanner(world, **{**OPTIONS, "keep_running": True}).keep_running
@@ -260,7 +261,7 @@ def test_none_means_the_planners_own_choice(world):
         ("gamma", 0.0, "RrtPlanner: gamma must be > 0 when given, got 0"),
         ("gamma", -3.0, "RrtPlanner: gamma must be > 0 when given, got -3"),
         ("robot_radius", -1.0, "RrtPlanner: robot_radius must be >= 0, got -1"),
-        ("planner", "prm", "RrtPlanner: planner must be 'rrt' or 'rrt-star', got 'prm'"),
+        ("planner", "prm", "RrtPlanner: planner must be 'rrt', 'rrt-star' or 'rrt-connect', got 'prm'"),
         ("nearest", "kd-tree", "RrtPlanner: nearest must be 'gnat', 'sqrt-approx' or 'linear', got 'kd-tree'"),
         ("seed", -1, "RrtPlanner: seed must be an integer in [0, 2^64), got -1"),
     ],
@@ -299,3 +300,12 @@ def test_rrt_planner_can_be_subclassed_from_python(world):
     assert r.iterations == 500
     same = _core.RrtPlanner(world, **{**OPTIONS, "seed": 5, "planner": "rrt-star", "max_iterations": 500})
     np.testing.assert_array_equal(r.nodes, same.plan(START, GOAL).nodes)
+
+
+def test_the_result_reports_the_goal_tree(world):
+    r = _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-connect"}).plan(START, GOAL)
+    assert r.goal_nodes.dtype == np.float64 and r.goal_nodes.shape == (len(r.goal_parents), 2)
+    assert r.goal_parents.dtype == np.int64 and r.goal_costs.dtype == np.float64
+    for name in ("goal_nodes", "goal_parents", "goal_costs"):
+        with pytest.raises(AttributeError):
+            setattr(r, name, 0)

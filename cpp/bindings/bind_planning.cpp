@@ -1,10 +1,11 @@
-// Bindings of the planner (RRT / RRT*), the any-angle optimum, the edge check and the distance
-// transform. The planner's options have no defaults here and no checks of their own: the Python
+// Bindings of the planners (RRT, RRT*, RRT-Connect), the any-angle optimum, the edge check
+// and the distance transform. The planner's options have no defaults here and no checks of their own: the Python
 // package owns the defaults, the core's validate() the checks.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,16 +23,18 @@ namespace {
 
 constexpr const char* kOptionsDoc =
     "Every option is a required keyword argument.\n"
-    "planner: 'rrt' or 'rrt-star' (PLANNERS). nearest: OMPL's nearest-neighbour structure, 'gnat' (exact),\n"
-    "'sqrt-approx' (approximate) or 'linear' (exact brute force) (NEAREST_NEIGHBORS). step: maximum edge\n"
-    "length (world units, > 0). goal_bias: probability in [0, 1] that a sample is the goal point.\n"
+    "planner: 'rrt', 'rrt-star' or 'rrt-connect' (PLANNERS).\n"
+    "nearest: OMPL's nearest-neighbour structure, 'gnat' (exact), 'sqrt-approx' (approximate) or 'linear'\n"
+    "(exact brute force) (NEAREST_NEIGHBORS). step: maximum edge length (world units, > 0).\n"
+    "goal_bias: probability in [0, 1] that a sample is the goal point.\n"
     "goal_radius: a vertex this close to the goal (world units, >= 0) connects to it; the path ends exactly\n"
     "at the goal point. max_iterations (>= 1), time_limit (seconds, > 0, inf allowed): the budgets; the\n"
     "first one reached ends the run. keep_running: keep sampling after the first solution to shorten it;\n"
-    "None: False for 'rrt', True for 'rrt-star'. gamma: RRT* radius constant (> 0); None: 1.1 x Karaman &\n"
-    "Frazzoli's bound sqrt(6 mu / pi) from the free area mu. robot_radius: obstacles are inflated by it\n"
-    "first (world units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the same seed gives\n"
-    "the same tree and path bit for bit when the iteration budget ends the run.\n"
+    "None: True for 'rrt-star', False for the others. gamma: RRT* radius constant (> 0); None: 1.1 x\n"
+    "Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu. robot_radius: obstacles are\n"
+    "inflated by it first (world units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the\n"
+    "same seed gives the same tree and path bit for bit when the iteration budget ends the run.\n"
+    "'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);\n"
     "Raises ValueError naming the option for a bad value, TypeError for a missing option.";
 
 std::uint64_t parse_seed(py::handle h) {
@@ -114,6 +117,16 @@ py::array_t<typename Matrix::Scalar> matrix_array(const Matrix& m) {
     return out;
 }
 
+// The three read-only arrays of one of the result's trees: vertices, parents, costs; names and docs in
+// that order.
+void def_tree(py::class_<PlannerResult>& cls, const std::array<const char*, 3>& names, Points2 PlannerResult::*nodes,
+              std::vector<long long> PlannerResult::*parents, std::vector<double> PlannerResult::*costs,
+              const std::array<const char*, 3>& docs) {
+    cls.def_property_readonly(names[0], [nodes](const PlannerResult& r) { return points_array(r.*nodes); }, docs[0]);
+    cls.def_property_readonly(names[1], [parents](const PlannerResult& r) { return vector_array(r.*parents); }, docs[1]);
+    cls.def_property_readonly(names[2], [costs](const PlannerResult& r) { return vector_array(r.*costs); }, docs[2]);
+}
+
 // A read-only property of the planner's options, as the planner resolved them.
 template <class T>
 void def_option(py::class_<RrtPlanner>& cls, const char* name, T PlannerOptions::*field, const char* doc) {
@@ -127,9 +140,21 @@ void bind_planning(py::module_& m) {
     m.attr("PLANNERS") = names_tuple(planner_type_names());
     m.attr("NEAREST_NEIGHBORS") = names_tuple(nearest_neighbors_names());
 
-    py::class_<PlannerResult>(m, "PlannerResult",
-                              "What one planning call found. Arrays are fresh copies on every access.")
-        .def_property_readonly("status", [](const PlannerResult& r) { return status_name(r.status); },
+    py::class_<PlannerResult> result(m, "PlannerResult",
+                                     "What one planning call found. Arrays are fresh copies on every access.");
+    def_tree(result, {"nodes", "parents", "costs"}, &PlannerResult::nodes, &PlannerResult::parents,
+             &PlannerResult::costs,
+             {"float64 (N, 2): the vertices of the tree grown from the start (RRT-Connect's start tree); row 0\n"
+              "is the start.",
+              "int64 (N,): each vertex's parent index in nodes, -1 for the root.",
+              "float64 (N,): length of the tree path from the start to each vertex."});
+    def_tree(result, {"goal_nodes", "goal_parents", "goal_costs"}, &PlannerResult::goal_nodes,
+             &PlannerResult::goal_parents, &PlannerResult::goal_costs,
+             {"float64 (M, 2): the vertices of RRT-Connect's tree grown from the goal; row 0 is the goal;\n"
+              "(0, 2) for the other planners.",
+              "int64 (M,): each vertex's parent index in goal_nodes, -1 for the root.",
+              "float64 (M,): length of the tree path from each vertex to the goal."});
+    result.def_property_readonly("status", [](const PlannerResult& r) { return status_name(r.status); },
                                "'solved' or 'no_path' (the budget ran out first).")
         .def_property_readonly("solved", [](const PlannerResult& r) { return r.status == PlannerStatus::Solved; },
                                "True when status is 'solved'.")
@@ -140,14 +165,10 @@ void bind_planning(py::module_& m) {
                                "(0, 2) unless solved.")
         .def_property_readonly("path_length", [](const PlannerResult& r) { return r.path_length; },
                                "Sum of the path's segment lengths (world units); nan unless solved.")
-        .def_property_readonly("nodes", [](const PlannerResult& r) { return points_array(r.nodes); },
-                               "float64 (N, 2): the tree's vertices; row 0 is the start.")
-        .def_property_readonly("parents", [](const PlannerResult& r) { return vector_array(r.parents); },
-                               "int64 (N,): each vertex's parent index, -1 for the root.")
-        .def_property_readonly("costs", [](const PlannerResult& r) { return vector_array(r.costs); },
-                               "float64 (N,): length of the tree path from the start to each vertex.")
         .def_property_readonly("tree_size", [](const PlannerResult& r) { return r.nodes.rows(); },
-                               "N: the number of the tree's vertices.")
+                               "N: the number of the start tree's vertices (rows of nodes).")
+
+
         .def_readonly("iterations", &PlannerResult::iterations, "Samples drawn.")
         .def_readonly("first_solution_iteration", &PlannerResult::first_solution_iteration,
                       "Samples drawn when the first solution appeared; -1 without one.")
@@ -169,7 +190,8 @@ void bind_planning(py::module_& m) {
             },
             "float64 (M, 3): (iteration, time_s, best length) at every decrease of the best path length,\n"
             "the first solution first; the lengths strictly decrease.")
-        .def_readonly("gamma", &PlannerResult::gamma, "The RRT* radius constant used; nan for RRT.")
+        .def_readonly("gamma", &PlannerResult::gamma,
+                      "The RRT* radius constant used; nan for the others.")
         .def("__repr__", [](const PlannerResult& r) {
             return std::string("PlannerResult(status='") + status_name(r.status) + "', path_length=" +
                    float_repr(r.path_length) + ", tree_size=" + std::to_string(r.nodes.rows()) +
@@ -177,33 +199,33 @@ void bind_planning(py::module_& m) {
         });
 
     py::class_<RrtPlanner> rrt(m, "RrtPlanner",
-                               "RRT / RRT* for a point robot on an OccupancyGrid, with straight edges checked by\n"
-                               "the exact traversal and OMPL's nearest-neighbour structures.");
+                               "The sampling planners (RRT, RRT*, RRT-Connect) for a point robot\n"
+                               "on an OccupancyGrid, with straight edges checked by the exact traversal and OMPL's\n"
+                               "nearest-neighbour structures.");
     rrt.def(py::init([](const OccupancyGrid& grid, const std::string& planner, const std::string& nearest,
                          double step, double goal_bias, double goal_radius, long long max_iterations,
                          double time_limit, std::optional<bool> keep_running, std::optional<double> gamma,
                          double robot_radius, py::handle seed) {
                  const PlannerOptions o = make_options(planner, nearest, step, goal_bias, goal_radius, max_iterations,
                                                        time_limit, keep_running, gamma, robot_radius, seed);
-                 py::gil_scoped_release release;  // inflation and the free-cell list
+                 py::gil_scoped_release release;  // inflation and the free cells
                  return RrtPlanner(grid, o);
              }),
-             py::arg("grid"), py::kw_only(), py::arg("planner"), py::arg("nearest"), py::arg("step"),
-             py::arg("goal_bias"), py::arg("goal_radius"), py::arg("max_iterations"), py::arg("time_limit"),
-             py::arg("keep_running").none(true), py::arg("gamma").none(true), py::arg("robot_radius"),
-             py::arg("seed"), kOptionsDoc)
+             py::arg("grid"), py::kw_only(), py::arg("planner"), py::arg("nearest"), py::arg("step"), py::arg("goal_bias"), py::arg("goal_radius"), py::arg("max_iterations"),
+             py::arg("time_limit"), py::arg("keep_running").none(true), py::arg("gamma").none(true),
+             py::arg("robot_radius"), py::arg("seed"), kOptionsDoc)
         .def("plan", [](const RrtPlanner& p, py::handle start, py::handle goal) { return checked_plan(p, start, goal, "RrtPlanner.plan"); },
              py::arg("start"), py::arg("goal"),
              "Plan from start to goal, each (x, y) in world units. Raises ValueError for a start or goal that\n"
              "is non-finite, outside the map or on an occupied (or inflated) cell.")
         .def_property_readonly("planning_grid", [](const RrtPlanner& p) { return p.planning_grid(); },
-                               "A copy of the grid planned on: the input with inflated obstacles.")
+                               "A copy of the grid planned on: the input, with inflated obstacles.")
         .def_property_readonly("free_area", &RrtPlanner::free_area, "Area of the free cells (world units^2).")
         .def_property_readonly("gamma", &RrtPlanner::gamma, "The RRT* radius constant.")
         .def("near_radius", &RrtPlanner::near_radius, py::arg("n"),
              "The RRT* neighbourhood radius with n vertices: min(gamma sqrt(log n / n), step).")
         .def_property_readonly("planner", [](const RrtPlanner& p) { return planner_type_name(p.options().planner); },
-                               "The planner's canonical name: 'rrt' or 'rrt-star'.")
+                               "The planner's canonical name (one of PLANNERS).")
         .def_property_readonly("nearest", [](const RrtPlanner& p) { return nearest_neighbors_name(p.options().nearest); },
                                "The nearest-neighbour structure's canonical name.");
     // The resolved options, one read-only property each.

@@ -362,7 +362,23 @@ class PlannerResult:
     @property
     def gamma(self) -> float:
         """
-        The RRT* radius constant used; nan for RRT.
+        The RRT* radius constant used; nan for the others.
+        """
+    @property
+    def goal_costs(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (M,): length of the tree path from each vertex to the goal.
+        """
+    @property
+    def goal_nodes(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (M, 2): the vertices of RRT-Connect's tree grown from the goal; row 0 is the goal;
+        (0, 2) for the other planners.
+        """
+    @property
+    def goal_parents(self) -> numpy.typing.NDArray[numpy.int64]:
+        """
+        int64 (M,): each vertex's parent index in goal_nodes, -1 for the root.
         """
     @property
     def improvements(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -378,12 +394,13 @@ class PlannerResult:
     @property
     def nodes(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        float64 (N, 2): the tree's vertices; row 0 is the start.
+        float64 (N, 2): the vertices of the tree grown from the start (RRT-Connect's start tree); row 0
+        is the start.
         """
     @property
     def parents(self) -> numpy.typing.NDArray[numpy.int64]:
         """
-        int64 (N,): each vertex's parent index, -1 for the root.
+        int64 (N,): each vertex's parent index in nodes, -1 for the root.
         """
     @property
     def path(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -419,26 +436,29 @@ class PlannerResult:
     @property
     def tree_size(self) -> int:
         """
-        N: the number of the tree's vertices.
+        N: the number of the start tree's vertices (rows of nodes).
         """
 class RrtPlanner:
     """
-    RRT / RRT* for a point robot on an OccupancyGrid, with straight edges checked by
-    the exact traversal and OMPL's nearest-neighbour structures.
+    The sampling planners (RRT, RRT*, RRT-Connect) for a point robot
+    on an OccupancyGrid, with straight edges checked by the exact traversal and OMPL's
+    nearest-neighbour structures.
     """
     def __init__(self, grid: OccupancyGrid, *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, robot_radius: typing.SupportsFloat | typing.SupportsIndex, seed: typing.Any) -> None:
         """
         Every option is a required keyword argument.
-        planner: 'rrt' or 'rrt-star' (PLANNERS). nearest: OMPL's nearest-neighbour structure, 'gnat' (exact),
-        'sqrt-approx' (approximate) or 'linear' (exact brute force) (NEAREST_NEIGHBORS). step: maximum edge
-        length (world units, > 0). goal_bias: probability in [0, 1] that a sample is the goal point.
+        planner: 'rrt', 'rrt-star' or 'rrt-connect' (PLANNERS).
+        nearest: OMPL's nearest-neighbour structure, 'gnat' (exact), 'sqrt-approx' (approximate) or 'linear'
+        (exact brute force) (NEAREST_NEIGHBORS). step: maximum edge length (world units, > 0).
+        goal_bias: probability in [0, 1] that a sample is the goal point.
         goal_radius: a vertex this close to the goal (world units, >= 0) connects to it; the path ends exactly
         at the goal point. max_iterations (>= 1), time_limit (seconds, > 0, inf allowed): the budgets; the
         first one reached ends the run. keep_running: keep sampling after the first solution to shorten it;
-        None: False for 'rrt', True for 'rrt-star'. gamma: RRT* radius constant (> 0); None: 1.1 x Karaman &
-        Frazzoli's bound sqrt(6 mu / pi) from the free area mu. robot_radius: obstacles are inflated by it
-        first (world units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the same seed gives
-        the same tree and path bit for bit when the iteration budget ends the run.
+        None: True for 'rrt-star', False for the others. gamma: RRT* radius constant (> 0); None: 1.1 x
+        Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu. robot_radius: obstacles are
+        inflated by it first (world units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the
+        same seed gives the same tree and path bit for bit when the iteration budget ends the run.
+        'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);
         Raises ValueError naming the option for a bad value, TypeError for a missing option.
         """
     def near_radius(self, n: typing.SupportsInt | typing.SupportsIndex) -> float:
@@ -488,12 +508,12 @@ class RrtPlanner:
     @property
     def planner(self) -> str:
         """
-        The planner's canonical name: 'rrt' or 'rrt-star'.
+        The planner's canonical name (one of PLANNERS).
         """
     @property
     def planning_grid(self) -> OccupancyGrid:
         """
-        A copy of the grid planned on: the input with inflated obstacles.
+        A copy of the grid planned on: the input, with inflated obstacles.
         """
     @property
     def robot_radius(self) -> float:
@@ -679,4 +699,4 @@ def segment_is_free(grid: OccupancyGrid, start: typing.Any, end: typing.Any) -> 
     """
 INSERT_MODES: tuple = ('per-scan', 'per-beam')
 NEAREST_NEIGHBORS: tuple = ('gnat', 'sqrt-approx', 'linear')
-PLANNERS: tuple = ('rrt', 'rrt-star')
+PLANNERS: tuple = ('rrt', 'rrt-star', 'rrt-connect')

@@ -13,56 +13,15 @@
 #include "gridnav/rrt_planner.hpp"
 #include "gridnav/segment_check.hpp"
 #include "gridnav/traversal.hpp"
+#include "planning_checks.hpp"
 
 using namespace gridnav;
-
-namespace {
-
-const Vector2 kStart(70, 422);
-const Vector2 kGoal(658, 435);
-
-PlannerOptions options(PlannerType type, std::uint64_t seed, long long iterations = 3000) {
-    PlannerOptions o;
-    o.planner = type;
-    o.seed = seed;
-    o.max_iterations = iterations;
-    o.time_limit_s = std::numeric_limits<double>::infinity();  // the iteration budget decides
-    o.keep_running = type == PlannerType::RrtStar;
-    return o;
-}
-
-bool same_tree(const PlannerResult& a, const PlannerResult& b) {
-    return a.nodes.rows() == b.nodes.rows() && a.nodes == b.nodes && a.parents == b.parents && a.costs == b.costs &&
-           a.path.rows() == b.path.rows() && a.path == b.path && a.iterations == b.iterations;
-}
-
-double distance(const Vector2& a, const Vector2& b) { return (a - b).norm(); }
-
-// The planner's own invariants; the Python tests add an independent collision check.
-void check_solution(const OccupancyGrid& world, const PlannerResult& r, const Vector2& start, const Vector2& goal) {
-    REQUIRE(r.status == PlannerStatus::Solved);
-    const Eigen::Index k = r.path.rows();
-    REQUIRE(k >= 2);
-    CHECK(Vector2(r.path.row(0).transpose()) == start);
-    CHECK(Vector2(r.path.row(k - 1).transpose()) == goal);
-    double length = 0.0;
-    for (Eigen::Index i = 1; i < k; ++i) {
-        const Vector2 a = r.path.row(i - 1).transpose();
-        const Vector2 b = r.path.row(i).transpose();
-        CHECK(segment_is_free(world, a, b));
-        length += distance(a, b);
-    }
-    CHECK(r.path_length == doctest::Approx(length).epsilon(1e-12));
-    CHECK(r.path_length >= distance(start, goal));
-    CHECK(r.parents.size() == static_cast<std::size_t>(r.nodes.rows()));
-    CHECK(r.parents[0] == -1);
-    for (std::size_t i = 1; i < r.parents.size(); ++i) {
-        REQUIRE(r.parents[i] >= 0);
-        REQUIRE(r.parents[i] < static_cast<long long>(r.parents.size()));
-    }
-}
-
-}  // namespace
+using test::check_solution;
+using test::distance;
+using test::kGoal;
+using test::kStart;
+using test::options;
+using test::same_tree;
 
 TEST_CASE("segment_is_free follows the exact traversal and its tie rule") {
     OccupancyGrid g(GridGeometry(4, 4, 1.0, 0.0, 0.0));
@@ -171,11 +130,7 @@ TEST_CASE("RRT stops at the first solution unless asked to keep running; RRT* im
 }
 
 TEST_CASE("an enclosed goal gives no path within the budget") {
-    OccupancyGrid world = test::canonical_world();
-    world.add_rectangle(640, 420, 680, 420);  // a box of walls around the goal
-    world.add_rectangle(640, 450, 680, 450);
-    world.add_rectangle(640, 420, 640, 450);
-    world.add_rectangle(680, 420, 680, 450);
+    const OccupancyGrid world = test::goal_in_a_box();
     for (PlannerType type : {PlannerType::Rrt, PlannerType::RrtStar}) {
         const PlannerResult r = plan(world, kStart, kGoal, options(type, 3, 1500));
         CHECK(r.status == PlannerStatus::NoPath);
@@ -265,7 +220,8 @@ TEST_CASE("validate names the option as Python spells it and the value as %g doe
 }
 
 TEST_CASE("one name table per option: parsing, naming and the list of canonical names agree") {
-    CHECK(planner_type_names() == std::vector<std::string>{"rrt", "rrt-star"});
+    CHECK(planner_type_names() ==
+          std::vector<std::string>{"rrt", "rrt-star", "rrt-connect"});
     CHECK(nearest_neighbors_names() == std::vector<std::string>{"gnat", "sqrt-approx", "linear"});
     for (const std::string& name : planner_type_names()) CHECK(planner_type_name(planner_type_from_name(name)) == name);
     for (const std::string& name : nearest_neighbors_names()) {
@@ -273,12 +229,15 @@ TEST_CASE("one name table per option: parsing, naming and the list of canonical 
     }
     CHECK(planner_type_from_name("rrt*") == PlannerType::RrtStar);
     CHECK(nearest_neighbors_from_name("SqrtApprox") == NearestNeighborsType::SqrtApprox);
-    CHECK_THROWS_WITH_AS(planner_type_from_name("prm"), "planner must be 'rrt' or 'rrt-star', got 'prm'",
+    CHECK(planner_type_from_name("RRT_Connect") == PlannerType::RrtConnect);
+    CHECK_THROWS_WITH_AS(planner_type_from_name("prm"),
+                         "planner must be 'rrt', 'rrt-star' or 'rrt-connect', got 'prm'",
                          std::invalid_argument);
     CHECK_THROWS_WITH_AS(nearest_neighbors_from_name("kd"), "nearest must be 'gnat', 'sqrt-approx' or 'linear', got 'kd'",
                          std::invalid_argument);
     CHECK(default_keep_running(PlannerType::RrtStar));
     CHECK_FALSE(default_keep_running(PlannerType::Rrt));
+    CHECK_FALSE(default_keep_running(PlannerType::RrtConnect));
 }
 
 TEST_CASE("endpoint_problem says why a point cannot end a path, and the planner's message adds the radius") {

@@ -1,6 +1,7 @@
 #pragma once
-// RRT and RRT* for a point robot without kinematic constraints on an OccupancyGrid: straight-line
-// edges, checked cell by cell with the exact traversal (segment_check.hpp).
+// The sampling planners for a point robot without kinematic constraints on an OccupancyGrid, behind one
+// class: straight-line edges, checked cell by cell with the exact traversal (segment_check.hpp), so no
+// path clips a corner.
 //
 // RRT follows the pseudo-code of the assignment (LaValle 1998; Karaman & Frazzoli 2011, Alg. 3):
 //   for i = 1..n: x_rand <- SampleFree; x_nearest <- Nearest(V, x_rand);
@@ -9,24 +10,27 @@
 // RRT* (Karaman & Frazzoli 2011, Alg. 6) then picks the cheapest collision-free parent among the
 // vertices within r(n) = min(gamma * sqrt(log n / n), step) of x_new (n = vertices in the tree) and
 // rewires those neighbours through x_new where that shortens their path from the start.
+// RRT-Connect (Kuffner & LaValle 2000) grows a tree from the start and one from the goal (rrt_connect.hpp).
 //
 // Reproducible: every random choice comes from one std::mt19937_64 seeded with options.seed, turned
 // into doubles as (bits >> 11) * 2^-53 and into cell indices by multiplication, never through the
-// standard library's distributions; ties between equally near vertices go to the oldest one. So a
-// seed gives the same tree and path bit for bit with any standard library, as long as the iteration
-// budget (not the clock) ends the run.
+// standard library's distributions (portable_random.hpp); ties between equally near vertices go to the
+// oldest one. So a seed gives the same tree and path bit for bit with any standard library, as long as
+// the iteration budget (not the clock) ends the run.
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "gridnav/free_cell_sampler.hpp"
 #include "gridnav/occupancy_grid.hpp"
 #include "gridnav/types.hpp"
 
 namespace gridnav {
 
-enum class PlannerType { Rrt, RrtStar };
+enum class PlannerType { Rrt, RrtStar, RrtConnect };
 
 // OMPL's nearest-neighbour structures. GNAT and Linear are exact (Linear is the brute-force
 // oracle); SqrtApprox is approximate and may pick another vertex than the nearest.
@@ -46,23 +50,26 @@ enum class StopReason {
     InvalidInput,     // nothing was planned (invalid start or goal)
 };
 
-// Names as the CLI and Python spell them: "rrt", "rrt-star"; "gnat", "sqrt-approx", "linear";
-// "solved", "no_path", "invalid_start", "invalid_goal"; "first_solution", "iteration_budget",
-// "time_limit", "invalid_input". The parsers ignore case and also accept '_' for '-' (and "rrt*",
-// "rrtstar", "sqrtapprox"), and throw std::invalid_argument naming the option ("planner",
-// "nearest") and the canonical names for anything else. The *_name functions throw
+// Names as the CLI and Python spell them: "rrt", "rrt-star", "rrt-connect"; "gnat", "sqrt-approx",
+// "linear"; "solved", "no_path", "invalid_start", "invalid_goal"; "first_solution",
+// "iteration_budget", "time_limit", "invalid_input". The parsers ignore case and also accept '_' for
+// '-' (and "rrt*", "rrtstar", "rrtconnect", "sqrtapprox"), and throw std::invalid_argument naming the option
+// ("planner", "nearest") and the canonical names for anything else. The *_name functions throw
 // std::invalid_argument for a value that is no enumerator (cast from a bad integer).
 PlannerType planner_type_from_name(const std::string& name);
 NearestNeighborsType nearest_neighbors_from_name(const std::string& name);
 const char* planner_type_name(PlannerType type);
 const char* nearest_neighbors_name(NearestNeighborsType type);
-// Every canonical name, in the order of the enumerators: {"rrt", "rrt-star"} and
-// {"gnat", "sqrt-approx", "linear"}. The same table as the parsers and the names above.
+// Every canonical name, in the order of the enumerators: {"rrt", "rrt-star", "rrt-connect"}
+// and {"gnat", "sqrt-approx", "linear"}. The same table as the
+// parsers and the names above.
 std::vector<std::string> planner_type_names();
 std::vector<std::string> nearest_neighbors_names();
 const char* status_name(PlannerStatus status);
 const char* stop_reason_name(StopReason reason);
 
+// Which option means what to which planner: "rrt-connect" uses no goal_bias, goal_radius or gamma (its
+// goal tree is rooted at the goal point itself, and it has no neighbourhood).
 struct PlannerOptions {
     PlannerType planner = PlannerType::Rrt;
     NearestNeighborsType nearest = NearestNeighborsType::Gnat;
@@ -77,8 +84,9 @@ struct PlannerOptions {
     std::uint64_t seed = 0;             // the generator's seed
 };
 
-// keep_running's usual choice: true for RRT*, which improves its path while it runs; false for RRT,
-// whose first solution is its answer. For front ends that let the user leave keep_running unset.
+// keep_running's usual choice: true for RRT*, which improves its path while it runs; false for RRT and
+// RRT-Connect, whose first solution is their answer. For front ends that let the
+// user leave keep_running unset.
 bool default_keep_running(PlannerType type);
 
 // Throws std::invalid_argument for anything outside the ranges above, e.g. "RrtPlanner: step must be
@@ -101,32 +109,39 @@ struct Improvement {
     double length = 0.0;
 };
 
+// Times are seconds from the start of plan().
 struct PlannerResult {
     PlannerStatus status = PlannerStatus::NoPath;
     StopReason stop_reason = StopReason::InvalidInput;
     std::string message;                  // why the start or goal is invalid; empty otherwise
     Points2 path;                         // (K, 2) from the start point to exactly the goal point; empty unless solved
     double path_length = std::numeric_limits<double>::quiet_NaN();  // sum of the path's segment lengths; NaN unless solved
+    // The tree grown from the start (RRT-Connect's start tree).
     Points2 nodes;                        // (N, 2) the tree's vertices; row 0 is the start
     std::vector<long long> parents;       // (N,) index of each vertex's parent, -1 for the root
     std::vector<double> costs;            // (N,) length of the tree path from the start to each vertex
+    // RRT-Connect's tree grown from the goal; empty for the other planners.
+    Points2 goal_nodes;                   // (M, 2) its vertices; row 0 is the goal
+    std::vector<long long> goal_parents;  // (M,) index of each vertex's parent in goal_nodes, -1 for the root
+    std::vector<double> goal_costs;       // (M,) length of the tree path from each vertex to the goal
     long long iterations = 0;             // samples drawn
     long long first_solution_iteration = -1;
     double time_to_first_solution_s = std::numeric_limits<double>::quiet_NaN();  // NaN without a solution
     double elapsed_s = 0.0;               // the whole call
-    std::vector<Improvement> improvements;  // each decrease of the best length, the first solution first
-    double gamma = std::numeric_limits<double>::quiet_NaN();  // the RRT* constant used; NaN for RRT
+    std::vector<Improvement> improvements;  // each decrease of the planner's best length, the first solution first
+    double gamma = std::numeric_limits<double>::quiet_NaN();  // the RRT* constant used; NaN for the others
 };
 
+// Every planner by name (options.planner). One planner answers any number of queries (plan()).
 class RrtPlanner {
 public:
-    // Keeps a copy of `grid` with the obstacles inflated by options.robot_radius. Throws
-    // std::invalid_argument for bad options (see validate).
+    // Keeps a copy of `grid` with the obstacles inflated by options.robot_radius, and its free cells
+    // (FreeCellSampler). Throws std::invalid_argument for bad options (see validate).
     RrtPlanner(const OccupancyGrid& grid, const PlannerOptions& options);
 
     const PlannerOptions& options() const { return options_; }
     // The grid the planner plans on: the input with inflated obstacles.
-    const OccupancyGrid& planning_grid() const { return grid_; }
+    const OccupancyGrid& planning_grid() const { return *grid_; }
     // Area of the free cells of planning_grid(), world units^2 (the measure of X_free).
     double free_area() const;
     // The RRT* constant plan() uses: options.gamma when set, else default_rrt_star_gamma(free_area())
@@ -137,16 +152,17 @@ public:
     double near_radius(std::size_t n) const;
 
     // Plans from `start` to `goal` (world units). SampleFree draws uniformly from the free cells'
-    // area; with probability goal_bias the sample is the goal point instead. A vertex within
-    // goal_radius of the goal whose edge to the goal is free is a solution: the path continues to the
-    // goal point. The best solution (shortest path) is returned. Never throws for a bad start or goal
-    // (status InvalidStart / InvalidGoal) and never runs past its budgets.
+    // area; with probability goal_bias the sample is the goal point instead. RRT, RRT*:
+    // a vertex within goal_radius of the goal whose edge to the goal is free is a solution: the path
+    // continues to the goal point. RRT-Connect: a solution is a connection of its two trees. The best
+    // solution (shortest path) is returned. Never throws for a bad start or goal (status InvalidStart /
+    // InvalidGoal) and never runs past its budgets.
     PlannerResult plan(const Vector2& start, const Vector2& goal) const;
 
 private:
-    OccupancyGrid grid_;
+    std::shared_ptr<const OccupancyGrid> grid_;  // on the heap: free_cells_ refers to it when the planner moves
     PlannerOptions options_;
-    std::vector<long long> free_cells_;  // linear indices of the free cells, in order
+    FreeCellSampler free_cells_;
     double gamma_ = 0.0;
 };
 

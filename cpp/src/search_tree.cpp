@@ -1,0 +1,102 @@
+#include "search_tree.hpp"
+
+#include <algorithm>
+
+// OMPL 1.5.2's GNAT header uses std::cout without including <iostream>.
+#include <iostream>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
+
+namespace gridnav::detail {
+
+Tree::Tree(NearestNeighborsType type) : type_(type) {
+    switch (type) {
+        case NearestNeighborsType::Gnat:
+            nn_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<std::size_t>>();
+            break;
+        case NearestNeighborsType::SqrtApprox:
+            nn_ = std::make_unique<ompl::NearestNeighborsSqrtApprox<std::size_t>>();
+            break;
+        case NearestNeighborsType::Linear:
+            nn_ = std::make_unique<ompl::NearestNeighborsLinear<std::size_t>>();
+            break;
+    }
+    nn_->setDistanceFunction([this](const std::size_t& a, const std::size_t& b) { return distance(at(a), at(b)); });
+}
+
+std::size_t Tree::add(const Vector2& p, long long parent, double cost) {
+    const std::size_t i = points_.size();
+    points_.push_back(p);
+    parents_.push_back(parent);
+    costs_.push_back(cost);
+    children_.emplace_back();
+    if (parent >= 0) children_[static_cast<std::size_t>(parent)].push_back(i);
+    nn_->add(i);
+    return i;
+}
+
+// One query decides: the two nearest show whether there is a tie at all, and only then (rarely) are
+// all equally near vertices gathered.
+std::size_t Tree::nearest(const Vector2& q) {
+    query_ = q;
+    if (type_ != NearestNeighborsType::Gnat) return nn_->nearest(kQuery);
+    nn_->nearestK(kQuery, 2, scratch_);
+    std::size_t best = scratch_[0];
+    const double d = distance(points_[best], q);
+    if (scratch_.size() == 2 && distance(points_[scratch_[1]], q) == d) {
+        nn_->nearestR(kQuery, d, scratch_);
+        for (const std::size_t i : scratch_) {
+            if (i < best && distance(points_[i], q) == d) best = i;
+        }
+    }
+    return best;
+}
+
+// The structures sort by distance, with ties in their internal order: index order is the one order
+// that every structure gives alike.
+void Tree::near(const Vector2& q, double radius, std::vector<std::size_t>& out) {
+    query_ = q;
+    nn_->nearestR(kQuery, radius, out);
+    std::sort(out.begin(), out.end());
+}
+
+// Costs along a tree path only grow (each is its parent's plus a length >= 0, in floating point too),
+// and a rewire needs cost(parent) + length < cost(i); so the parent is never below i: no cycles.
+void Tree::reparent(std::size_t i, std::size_t parent, double cost) {
+    std::vector<std::size_t>& old = children_[static_cast<std::size_t>(parents_[i])];
+    old.erase(std::find(old.begin(), old.end(), i));
+    parents_[i] = static_cast<long long>(parent);
+    children_[parent].push_back(i);
+    costs_[i] = cost;
+    stack_.assign(1, i);
+    while (!stack_.empty()) {
+        const std::size_t u = stack_.back();
+        stack_.pop_back();
+        for (const std::size_t c : children_[u]) {
+            costs_[c] = costs_[u] + distance(points_[u], points_[c]);
+            stack_.push_back(c);
+        }
+    }
+}
+
+std::vector<Vector2> Tree::path_to_root(std::size_t i) const {
+    std::vector<Vector2> out;
+    for (long long v = static_cast<long long>(i); v >= 0; v = parents_[static_cast<std::size_t>(v)]) {
+        out.push_back(points_[static_cast<std::size_t>(v)]);
+    }
+    return out;
+}
+
+void Tree::export_to(Points2& nodes, std::vector<long long>& parents, std::vector<double>& costs) const {
+    const std::size_t n = points_.size();
+    nodes.resize(static_cast<Eigen::Index>(n), 2);
+    for (std::size_t i = 0; i < n; ++i) {
+        nodes(static_cast<Eigen::Index>(i), 0) = points_[i].x();
+        nodes(static_cast<Eigen::Index>(i), 1) = points_[i].y();
+    }
+    parents = parents_;
+    costs = costs_;
+}
+
+}  // namespace gridnav::detail

@@ -1,0 +1,76 @@
+#pragma once
+// The search tree the sampling planners grow: vertices, parents, costs from the root, children, and
+// OMPL's nearest-neighbour structure over vertex indices. A private header of the core (it names
+// OMPL's types, which no public header of gridnav does).
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include <ompl/datastructures/NearestNeighbors.h>
+
+#include "gridnav/rrt_planner.hpp"
+#include "gridnav/types.hpp"
+
+namespace gridnav::detail {
+
+// Euclidean distance, computed the one way every planner and the nearest-neighbour structures use.
+inline double distance(const Vector2& a, const Vector2& b) {
+    const double dx = a.x() - b.x();
+    const double dy = a.y() - b.y();
+    return std::sqrt(dx * dx + dy * dy);
+}
+
+// The structure's distance function reads the vertex array; the index kQuery stands for the point
+// being queried. Not copyable: the structure's distance function holds `this`.
+class Tree {
+public:
+    static constexpr std::size_t kQuery = std::numeric_limits<std::size_t>::max();
+
+    explicit Tree(NearestNeighborsType type);
+    Tree(const Tree&) = delete;
+    Tree& operator=(const Tree&) = delete;
+
+    std::size_t size() const { return points_.size(); }
+    const Vector2& point(std::size_t i) const { return points_[i]; }
+    double cost(std::size_t i) const { return costs_[i]; }
+    long long parent(std::size_t i) const { return parents_[i]; }
+
+    // Adds a vertex (parent -1 for the root) and returns its index: the vertices are numbered in the
+    // order they were added.
+    std::size_t add(const Vector2& p, long long parent, double cost);
+
+    // The nearest vertex; among equally near ones the oldest, so that GNAT (whose internal order is
+    // random) answers exactly as the linear scan does. SqrtApprox is approximate by design and keeps
+    // its own (deterministic) answer.
+    std::size_t nearest(const Vector2& q);
+
+    // Every vertex within `radius` of q, in index order.
+    void near(const Vector2& q, double radius, std::vector<std::size_t>& out);
+
+    // Makes `parent` the parent of i, with i's new cost, and updates the costs below i. The caller
+    // guarantees cost(parent) + |parent - i| = cost < cost(i), so that the parent is not below i.
+    void reparent(std::size_t i, std::size_t parent, double cost);
+
+    // The vertices from i up to the root: i first, the root last.
+    std::vector<Vector2> path_to_root(std::size_t i) const;
+
+    // The tree as arrays: (N, 2) vertices, (N,) parents (-1 for the root), (N,) costs.
+    void export_to(Points2& nodes, std::vector<long long>& parents, std::vector<double>& costs) const;
+
+private:
+    const Vector2& at(std::size_t i) const { return i == kQuery ? query_ : points_[i]; }
+
+    NearestNeighborsType type_;
+    std::unique_ptr<ompl::NearestNeighbors<std::size_t>> nn_;
+    std::vector<Vector2> points_;
+    std::vector<long long> parents_;
+    std::vector<double> costs_;
+    std::vector<std::vector<std::size_t>> children_;
+    std::vector<std::size_t> scratch_;
+    std::vector<std::size_t> stack_;
+    Vector2 query_ = Vector2::Zero();
+};
+
+}  // namespace gridnav::detail

@@ -1,0 +1,130 @@
+"""Every planner name through the Python API (RRT-Connect); every path
+checked by the independent geometry of the tests."""
+
+import math
+
+import numpy as np
+import pytest
+
+import gridnav
+from gridnav import _core
+from gridnav.config import PLANNERS
+from independent_geometry import occupied_boxes, path_is_collision_free, segments_enter_boxes
+
+START = (70.0, 422.0)
+GOAL = (658.0, 435.0)
+ORIGIN = (0.5, 0.5)
+OPTIMUM = math.dist(START, (249.5, 500.5)) + (500.5 - 249.5) + math.dist((500.5, 500.5), GOAL)
+FAST = dict(time_limit=math.inf)  # the iteration budget decides, so results are reproducible
+
+
+@pytest.fixture(scope="module")
+def world(canonical):
+    return gridnav.build_world(canonical.world)
+
+
+def enclosed(world, kind):
+    """The world with the goal inside a box of walls, or inside a diamond of cells that touch only at
+    their corners (no straight segment passes between two of them)."""
+    grid = gridnav.OccupancyGrid.from_array(world.cells, 1.0, ORIGIN)
+    if kind == "box":
+        for box in ((640, 420, 680, 420), (640, 450, 680, 450), (640, 420, 640, 450), (680, 420, 680, 450)):
+            grid.add_rectangle(*box)
+        return grid
+    cells = grid.cells.copy()
+    gx, gy = int(GOAL[0]) - 1, int(GOAL[1]) - 1
+    for t in range(12):
+        for ix, iy in ((gx - 12 + t, gy + t), (gx + t, gy + 12 - t), (gx + 12 - t, gy - t), (gx - t, gy - 12 + t)):
+            cells[iy, ix] = 1
+    return gridnav.OccupancyGrid.from_array(cells, 1.0, ORIGIN)
+
+
+def check_path(result, cells, start=START, goal=GOAL):
+    assert result.status == "solved" and result.solved
+    path = result.path
+    assert path.shape[1] == 2 and len(path) >= 2
+    assert tuple(path[0]) == start and tuple(path[-1]) == goal  # exactly
+    assert path_is_collision_free(path, cells, ORIGIN, 1.0)
+    assert result.path_length == pytest.approx(np.hypot(*np.diff(path, axis=0).T).sum(), rel=1e-12)
+    assert result.path_length >= (OPTIMUM - 1e-6 if (start, goal) == (START, GOAL) else math.dist(start, goal) - 1e-9)
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_every_planner_is_reproducible_and_its_paths_are_free(world, planner):
+    for seed in (1, 2, 3):
+        a = gridnav.plan(world, START, GOAL, planner=planner, seed=seed, max_iterations=2000, **FAST)
+        b = gridnav.plan(world, START, GOAL, planner=planner, seed=seed, max_iterations=2000, **FAST)
+        check_path(a, world.cells)
+        for name in ("path", "nodes", "parents", "costs", "goal_nodes", "goal_parents", "goal_costs"):
+            np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+        assert a.iterations == b.iterations and a.path_length == b.path_length
+        np.testing.assert_array_equal(a.improvements[:, [0, 2]], b.improvements[:, [0, 2]])
+
+
+@pytest.mark.parametrize("kind", ["box", "diamond"])
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_an_enclosed_goal_gives_no_path_within_the_budget(world, planner, kind):
+    grid = enclosed(world, kind)
+    r = gridnav.plan(grid, START, GOAL, planner=planner, seed=1, max_iterations=1500, **FAST)
+    assert r.status == "no_path" and not r.solved
+    assert r.path.shape == (0, 2) and math.isnan(r.path_length) and r.improvements.shape == (0, 3)
+    assert r.stop_reason == "iteration_budget" and r.iterations == 1500
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_the_clock_ends_every_sampling_planner(world, planner):
+    r = gridnav.plan(enclosed(world, "box"), START, GOAL, planner=planner, seed=1, max_iterations=10**15,
+                     time_limit=0.05)
+    assert r.status == "no_path" and r.stop_reason == "time_limit"
+    assert 0.05 <= r.elapsed_s < 0.05 + 0.1
+
+
+def test_rrt_connect_grows_a_start_tree_and_a_goal_tree(world):
+    boxes = occupied_boxes(world.cells, ORIGIN, 1.0)
+    for seed in range(1, 6):
+        r = gridnav.plan(world, START, GOAL, planner="rrt-connect", seed=seed, **FAST)
+        check_path(r, world.cells)
+        assert r.stop_reason == "first_solution" and r.iterations == r.first_solution_iteration
+        assert math.isnan(r.gamma)
+        for nodes, parents, costs, root in ((r.nodes, r.parents, r.costs, START),
+                                            (r.goal_nodes, r.goal_parents, r.goal_costs, GOAL)):
+            n = len(nodes)
+            assert nodes.shape == (n, 2) and parents.shape == (n,) and costs.shape == (n,)
+            assert tuple(nodes[0]) == root and parents[0] == -1 and np.all(parents[1:] >= 0)
+            assert np.all(parents[1:] < np.arange(1, n))  # no rewiring: parents are older
+            edge = np.hypot(*(nodes[1:] - nodes[parents[1:]]).T)
+            np.testing.assert_allclose(costs[1:], costs[parents[1:]] + edge, rtol=1e-12)
+            assert np.all(edge <= 25.0 * (1 + 1e-12))
+            assert not segments_enter_boxes(nodes[parents[1:]], nodes[1:], boxes).any()
+        assert r.tree_size == len(r.nodes)
+        # The path: the start tree to the junction, then the goal tree to the goal.
+        assert len(r.path) <= len(r.nodes) + len(r.goal_nodes) - 1
+
+
+def test_the_other_planners_have_no_goal_tree(world):
+    for planner in ("rrt", "rrt-star"):
+        r = gridnav.plan(world, START, GOAL, planner=planner, seed=1, max_iterations=500, **FAST)
+        assert r.goal_nodes.shape == (0, 2) and r.goal_parents.shape == (0,) and r.goal_costs.shape == (0,)
+
+
+def test_rrt_connect_is_faster_to_a_first_solution_than_rrt_in_iterations(world):
+    # Not a timing: samples drawn, over ten seeds (RRT-Connect draws no goal-biased samples).
+    rrt = [gridnav.plan(world, START, GOAL, seed=s, **FAST).iterations for s in range(10)]
+    connect = [gridnav.plan(world, START, GOAL, planner="rrt-connect", seed=s, **FAST).iterations for s in range(10)]
+    assert np.median(connect) < np.median(rrt)
+
+
+def test_rrt_and_rrt_star_keep_their_canonical_results(world):
+    # As the planner grew them before RRT-Connect and the others joined it (`gridnav run`'s RRT among them).
+    rrt = gridnav.plan(world, START, GOAL, seed=1, **FAST)
+    assert rrt.path_length == pytest.approx(936.6628306490289, rel=1e-13)
+    assert (rrt.tree_size, rrt.iterations, len(rrt.path)) == (306, 340, 39)
+    star = gridnav.plan(world, START, GOAL, planner="rrt-star", seed=7, max_iterations=2000, **FAST)
+    assert star.path_length == pytest.approx(744.55608532839335, rel=1e-13) and star.tree_size == 1906
+
+
+def test_a_scenario_plans_with_every_planner(canonical):
+    for planner in PLANNERS:
+        spec = canonical.with_planning(planner=planner, max_iterations=2000).planning
+        run = gridnav.run_planning(canonical, spec)
+        check_path(run.result, run.occupied)
