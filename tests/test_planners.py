@@ -1,4 +1,4 @@
-"""Every planner name through the Python API (RRT-Connect); every path
+"""Every planner name through the Python API (RRT-Connect, Informed RRT*); every path
 checked by the independent geometry of the tests."""
 
 import math
@@ -102,7 +102,7 @@ def test_rrt_connect_grows_a_start_tree_and_a_goal_tree(world):
 
 
 def test_the_other_planners_have_no_goal_tree(world):
-    for planner in ("rrt", "rrt-star"):
+    for planner in ("rrt", "rrt-star", "informed-rrt-star"):
         r = gridnav.plan(world, START, GOAL, planner=planner, seed=1, max_iterations=500, **FAST)
         assert r.goal_nodes.shape == (0, 2) and r.goal_parents.shape == (0,) and r.goal_costs.shape == (0,)
 
@@ -112,6 +112,20 @@ def test_rrt_connect_is_faster_to_a_first_solution_than_rrt_in_iterations(world)
     rrt = [gridnav.plan(world, START, GOAL, seed=s, **FAST).iterations for s in range(10)]
     connect = [gridnav.plan(world, START, GOAL, planner="rrt-connect", seed=s, **FAST).iterations for s in range(10)]
     assert np.median(connect) < np.median(rrt)
+
+
+def test_informed_rrt_star_starts_as_rrt_star_then_converges_faster(world):
+    kw = dict(seed=2, max_iterations=15_000, **FAST)
+    star = gridnav.plan(world, START, GOAL, planner="rrt-star", **kw)
+    informed = gridnav.plan(world, START, GOAL, planner="informed-rrt-star", **kw)
+    check_path(informed, world.cells)
+    assert informed.first_solution_iteration == star.first_solution_iteration
+    assert informed.improvements[0, 2] == star.improvements[0, 2]
+    assert np.all(np.diff(informed.improvements[:, 2]) < 0)
+    assert informed.stop_reason == "iteration_budget" and informed.iterations == 15_000
+    assert informed.path_length < 1.01 * OPTIMUM
+    assert informed.tree_size < star.tree_size  # pruned
+    assert gridnav.RrtPlanner(world, planner="informed-rrt-star").keep_running
 
 
 def test_rrt_and_rrt_star_keep_their_canonical_results(world):

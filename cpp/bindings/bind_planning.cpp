@@ -1,4 +1,4 @@
-// Bindings of the planners (RRT, RRT*, RRT-Connect), the any-angle optimum, the edge check
+// Bindings of the planners (RRT, RRT*, RRT-Connect, Informed RRT*), the any-angle optimum, the edge check
 // and the distance transform. The planner's options have no defaults here and no checks of their own: the Python
 // package owns the defaults, the core's validate() the checks.
 #include <pybind11/numpy.h>
@@ -23,17 +23,18 @@ namespace {
 
 constexpr const char* kOptionsDoc =
     "Every option is a required keyword argument.\n"
-    "planner: 'rrt', 'rrt-star' or 'rrt-connect' (PLANNERS).\n"
+    "planner: 'rrt', 'rrt-star', 'rrt-connect' or 'informed-rrt-star' (PLANNERS).\n"
     "nearest: OMPL's nearest-neighbour structure, 'gnat' (exact), 'sqrt-approx' (approximate) or 'linear'\n"
     "(exact brute force) (NEAREST_NEIGHBORS). step: maximum edge length (world units, > 0).\n"
     "goal_bias: probability in [0, 1] that a sample is the goal point.\n"
     "goal_radius: a vertex this close to the goal (world units, >= 0) connects to it; the path ends exactly\n"
     "at the goal point. max_iterations (>= 1), time_limit (seconds, > 0, inf allowed): the budgets; the\n"
     "first one reached ends the run. keep_running: keep sampling after the first solution to shorten it;\n"
-    "None: True for 'rrt-star', False for the others. gamma: RRT* radius constant (> 0); None: 1.1 x\n"
-    "Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu. robot_radius: obstacles are\n"
-    "inflated by it first (world units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the\n"
-    "same seed gives the same tree and path bit for bit when the iteration budget ends the run.\n"
+    "None: True for 'rrt-star' and 'informed-rrt-star', False for the others. gamma: RRT* radius constant\n"
+    "(> 0); None: 1.1 x Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu (Informed RRT*:\n"
+    "from the informed set's area once it prunes). robot_radius: obstacles are inflated by it first (world\n"
+    "units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the same seed gives the same tree\n"
+    "and path bit for bit when the iteration budget ends the run.\n"
     "'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);\n"
     "Raises ValueError naming the option for a bad value, TypeError for a missing option.";
 
@@ -191,7 +192,7 @@ void bind_planning(py::module_& m) {
             "float64 (M, 3): (iteration, time_s, best length) at every decrease of the best path length,\n"
             "the first solution first; the lengths strictly decrease.")
         .def_readonly("gamma", &PlannerResult::gamma,
-                      "The RRT* radius constant used; nan for the others.")
+                      "The RRT* radius constant used last (RRT*, Informed RRT*); nan for the others.")
         .def("__repr__", [](const PlannerResult& r) {
             return std::string("PlannerResult(status='") + status_name(r.status) + "', path_length=" +
                    float_repr(r.path_length) + ", tree_size=" + std::to_string(r.nodes.rows()) +
@@ -199,7 +200,7 @@ void bind_planning(py::module_& m) {
         });
 
     py::class_<RrtPlanner> rrt(m, "RrtPlanner",
-                               "The sampling planners (RRT, RRT*, RRT-Connect) for a point robot\n"
+                               "The sampling planners (RRT, RRT*, RRT-Connect, Informed RRT*) for a point robot\n"
                                "on an OccupancyGrid, with straight edges checked by the exact traversal and OMPL's\n"
                                "nearest-neighbour structures.");
     rrt.def(py::init([](const OccupancyGrid& grid, const std::string& planner, const std::string& nearest,

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gridnav/distance_transform.hpp"
+#include "gridnav/informed_sampling.hpp"
 #include "gridnav/planning_query.hpp"
 #include "gridnav/portable_random.hpp"
 #include "gridnav/rrt_connect.hpp"
@@ -70,6 +71,7 @@ constexpr NameEntry<PlannerType> kPlannerNames[] = {
     {PlannerType::Rrt, {"rrt"}},
     {PlannerType::RrtStar, {"rrt-star", "rrt*", "rrtstar"}},
     {PlannerType::RrtConnect, {"rrt-connect", "rrtconnect"}},
+    {PlannerType::InformedRrtStar, {"informed-rrt-star", "informed-rrt*", "informedrrtstar"}},
 };
 
 constexpr NameEntry<NearestNeighborsType> kNearestNames[] = {
@@ -142,7 +144,9 @@ const char* stop_reason_name(StopReason reason) {
     }
 }
 
-bool default_keep_running(PlannerType type) { return type == PlannerType::RrtStar; }
+bool default_keep_running(PlannerType type) {
+    return type == PlannerType::RrtStar || type == PlannerType::InformedRrtStar;
+}
 
 void validate(const PlannerOptions& o) {
     // Options are named as Python spells them: the bindings pass every message through unchanged.
@@ -204,13 +208,19 @@ double RrtPlanner::near_radius(std::size_t n) const { return rrt_star_radius(gam
 
 namespace {
 
-// One run of RRT or RRT* (see rrt_planner.hpp) on one query.
+// One run of RRT, RRT* or Informed RRT* (see rrt_planner.hpp) on one query.
+//
+// Informed RRT*: a vertex whose cost-to-come plus straight distance to the goal is not below the best
+// length lies on no shorter path, nor does anything grown from it (that sum never falls from parent to
+// child: the triangle inequality). Such vertices are pruned lazily: never the parent of a new vertex,
+// and dropped from the tree once they are a twentieth of it.
 class RrtSearch {
 public:
-    // `gamma`: the planner's RRT* constant.
-    RrtSearch(const PlanningQuery& q, std::mt19937_64& rng, double gamma, PlannerResult& r)
-        : q_(q), o_(q.options), rng_(rng), r_(r), tree_(q.options.nearest), gamma_(gamma),
-          star_(o_.planner != PlannerType::Rrt) {}
+    // `gamma`: the planner's RRT* constant; `free_area`: the measure of the free cells.
+    RrtSearch(const PlanningQuery& q, std::mt19937_64& rng, double gamma, double free_area, PlannerResult& r)
+        : q_(q), o_(q.options), rng_(rng), r_(r), tree_(q.options.nearest), ellipse_(q.start, q.goal),
+          gamma_(gamma), free_area_(free_area), star_(o_.planner != PlannerType::Rrt),
+          informed_(o_.planner == PlannerType::InformedRrtStar) {}
 
     void run() {
         tree_.add(q_.start, -1, 0.0);
@@ -229,7 +239,7 @@ public:
                 const long long i_new = extend();
                 if (i_new < 0) continue;
                 offer(static_cast<std::size_t>(i_new));
-                update_best(it);
+                if (update_best(it) && informed_) prune();
                 if (best_ >= 0 && !o_.keep_running) {
                     r_.stop_reason = StopReason::FirstSolution;
                     break;
@@ -240,14 +250,23 @@ public:
     }
 
 private:
-    // SampleFree: the goal with probability goal_bias, else uniform over the free cells' area
-    // (FreeCellSampler: a bounded amount of work every iteration).
+    // SampleFree: the goal with probability goal_bias, else uniform over the free cells' area, or
+    // (Informed RRT* with a solution) over the informed ellipse's part of it when the ellipse is the
+    // smaller set. A point off the free cells is drawn again, at most 64 times (then the iteration adds
+    // nothing): every iteration does a bounded amount of work.
     bool sample(Vector2& x_rand) {
         if (uniform01(rng_) < o_.goal_bias) {
             x_rand = q_.goal;
             return true;
         }
-        return q_.free_cells.sample(rng_, x_rand);
+        if (!(informed_ && best_ >= 0 && ellipse_.measure(best_length_) < free_area_)) {
+            return q_.free_cells.sample(rng_, x_rand);
+        }
+        for (int draw = 0; draw < 64; ++draw) {
+            if (!ellipse_.sample(rng_, best_length_, x_rand)) return false;
+            if (q_.grid.is_free_point(x_rand.x(), x_rand.y())) return true;
+        }
+        return false;
     }
 
     // One iteration: Sample, Nearest, Steer, ObstacleFree, then (RRT*) choose the parent and rewire.
@@ -267,16 +286,19 @@ private:
         }
         // Choose the parent: the cheapest collision-free way to x_new among the neighbours.
         tree_.near(x_new, rrt_star_radius(gamma_, tree_.size(), o_.step), neighbours_);
-        long long parent = static_cast<long long>(i_near);
-        double c_min = tree_.cost(i_near) + distance(p_near, x_new);
+        const bool near_ok = can_improve(i_near);
+        long long parent = near_ok ? static_cast<long long>(i_near) : -1;
+        double c_min = near_ok ? tree_.cost(i_near) + distance(p_near, x_new) : kInf;
         for (const std::size_t j : neighbours_) {
-            if (j == i_near) continue;
+            if (j == i_near || !can_improve(j)) continue;
             const double c = tree_.cost(j) + distance(tree_.point(j), x_new);
             if (c < c_min && segment_is_free(q_.grid, tree_.point(j), x_new)) {
                 parent = static_cast<long long>(j);
                 c_min = c;
             }
         }
+        if (parent < 0) return -1;
+        if (informed_ && best_ >= 0 && !(c_min + distance(x_new, q_.goal) < best_length_)) return -1;
         const std::size_t i_new = tree_.add(x_new, parent, c_min);
         // Rewire: neighbours reached more cheaply through x_new (edges checked parent -> child).
         for (const std::size_t j : neighbours_) {
@@ -308,6 +330,51 @@ private:
         return best_length_ < before;
     }
 
+    bool can_improve(std::size_t i) const {
+        return !informed_ || best_ < 0 || tree_.cost(i) + distance(tree_.point(i), q_.goal) < best_length_;
+    }
+
+    // Drops the vertices that cannot improve once they are a twentieth of the tree; the best path
+    // always stays.
+    void prune() {
+        const std::size_t n = tree_.size();
+        std::vector<char> keep(n, 0);
+        for (long long v = best_; v >= 0; v = tree_.parent(static_cast<std::size_t>(v))) {
+            keep[static_cast<std::size_t>(v)] = 1;
+        }
+        std::size_t dead = 0;
+        for (std::size_t i = 0; i < n; ++i) dead += (keep[i] || can_improve(i)) ? 0 : 1;
+        if (dead * 20 < n) return;
+        // Top-down from the root, so that a kept vertex always keeps its parent.
+        keep[0] = 1;
+        std::vector<std::size_t> stack{0};
+        std::vector<char> reached(n, 0);
+        reached[0] = 1;
+        while (!stack.empty()) {
+            const std::size_t u = stack.back();
+            stack.pop_back();
+            for (const std::size_t c : tree_.children(u)) {
+                if (keep[c] || can_improve(c)) {
+                    reached[c] = 1;
+                    stack.push_back(c);
+                }
+            }
+        }
+        const std::vector<long long> index = tree_.keep_only(reached);
+        std::vector<std::size_t> kept;
+        for (const std::size_t i : at_goal_) {
+            if (index[i] >= 0) kept.push_back(static_cast<std::size_t>(index[i]));
+        }
+        at_goal_.swap(kept);
+        best_ = index[static_cast<std::size_t>(best_)];
+        // The radius constant for the informed set's measure (Gammell et al. 2018; OMPL does the same):
+        // fewer vertices in a smaller region, the same density.
+        if (!o_.gamma.has_value()) {
+            const double measure = std::min(ellipse_.measure(best_length_), free_area_);
+            if (measure > 0.0) gamma_ = default_rrt_star_gamma(measure);
+        }
+    }
+
     void finish() {
         tree_.export_to(r_.nodes, r_.parents, r_.costs);
         r_.gamma = star_ ? gamma_ : kNaN;
@@ -326,8 +393,11 @@ private:
     std::mt19937_64& rng_;
     PlannerResult& r_;
     Tree tree_;
-    const double gamma_;
+    const InformedSampler ellipse_;
+    double gamma_;
+    const double free_area_;
     const bool star_;
+    const bool informed_;
     std::vector<std::size_t> at_goal_;  // vertices within the goal radius whose edge to the goal is free
     long long best_ = -1;               // the one of them on the best path
     double best_length_ = kInf;
@@ -378,7 +448,7 @@ PlannerResult RrtPlanner::plan(const Vector2& start, const Vector2& goal) const 
     std::mt19937_64 rng(o.seed);
     switch (o.planner) {
         case PlannerType::RrtConnect: rrt_connect(q, rng, r); break;
-        default: RrtSearch(q, rng, gamma_, r).run(); break;
+        default: RrtSearch(q, rng, gamma_, free_area(), r).run(); break;
     }
     r.elapsed_s = q.seconds();
     return r;

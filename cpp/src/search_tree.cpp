@@ -80,6 +80,35 @@ void Tree::reparent(std::size_t i, std::size_t parent, double cost) {
     }
 }
 
+std::vector<long long> Tree::keep_only(const std::vector<char>& keep) {
+    const std::size_t n = points_.size();
+    std::vector<long long> index(n, -1);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (keep[i]) index[i] = static_cast<long long>(kept++);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const long long j = index[i];
+        if (j < 0) continue;
+        const std::size_t u = static_cast<std::size_t>(j);
+        points_[u] = points_[i];
+        costs_[u] = costs_[i];
+        parents_[u] = parents_[i] < 0 ? -1 : index[static_cast<std::size_t>(parents_[i])];
+    }
+    points_.resize(kept);
+    costs_.resize(kept);
+    parents_.resize(kept);
+    // Children in the order of their new indices; the order within a list only decides the order in
+    // which reparent() visits a subtree, never a value.
+    children_.assign(kept, {});
+    for (std::size_t u = 0; u < kept; ++u) {
+        if (parents_[u] >= 0) children_[static_cast<std::size_t>(parents_[u])].push_back(u);
+    }
+    nn_->clear();
+    for (std::size_t u = 0; u < kept; ++u) nn_->add(u);
+    return index;
+}
+
 std::vector<Vector2> Tree::path_to_root(std::size_t i) const {
     std::vector<Vector2> out;
     for (long long v = static_cast<long long>(i); v >= 0; v = parents_[static_cast<std::size_t>(v)]) {

@@ -36,6 +36,7 @@ public:
     const Vector2& point(std::size_t i) const { return points_[i]; }
     double cost(std::size_t i) const { return costs_[i]; }
     long long parent(std::size_t i) const { return parents_[i]; }
+    const std::vector<std::size_t>& children(std::size_t i) const { return children_[i]; }
 
     // Adds a vertex (parent -1 for the root) and returns its index: the vertices are numbered in the
     // order they were added.
@@ -52,6 +53,12 @@ public:
     // Makes `parent` the parent of i, with i's new cost, and updates the costs below i. The caller
     // guarantees cost(parent) + |parent - i| = cost < cost(i), so that the parent is not below i.
     void reparent(std::size_t i, std::size_t parent, double cost);
+
+    // Keeps the vertices with keep[i] != 0 and drops the others; every kept vertex's parent must be
+    // kept too. The kept vertices keep their order (so the oldest stays the oldest) and are renumbered
+    // from 0; the nearest-neighbour structure is rebuilt. Returns the new index of every old vertex,
+    // -1 for a dropped one.
+    std::vector<long long> keep_only(const std::vector<char>& keep);
 
     // The vertices from i up to the root: i first, the root last.
     std::vector<Vector2> path_to_root(std::size_t i) const;

@@ -362,7 +362,7 @@ class PlannerResult:
     @property
     def gamma(self) -> float:
         """
-        The RRT* radius constant used; nan for the others.
+        The RRT* radius constant used last (RRT*, Informed RRT*); nan for the others.
         """
     @property
     def goal_costs(self) -> numpy.typing.NDArray[numpy.float64]:
@@ -440,24 +440,25 @@ class PlannerResult:
         """
 class RrtPlanner:
     """
-    The sampling planners (RRT, RRT*, RRT-Connect) for a point robot
+    The sampling planners (RRT, RRT*, RRT-Connect, Informed RRT*) for a point robot
     on an OccupancyGrid, with straight edges checked by the exact traversal and OMPL's
     nearest-neighbour structures.
     """
     def __init__(self, grid: OccupancyGrid, *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, robot_radius: typing.SupportsFloat | typing.SupportsIndex, seed: typing.Any) -> None:
         """
         Every option is a required keyword argument.
-        planner: 'rrt', 'rrt-star' or 'rrt-connect' (PLANNERS).
+        planner: 'rrt', 'rrt-star', 'rrt-connect' or 'informed-rrt-star' (PLANNERS).
         nearest: OMPL's nearest-neighbour structure, 'gnat' (exact), 'sqrt-approx' (approximate) or 'linear'
         (exact brute force) (NEAREST_NEIGHBORS). step: maximum edge length (world units, > 0).
         goal_bias: probability in [0, 1] that a sample is the goal point.
         goal_radius: a vertex this close to the goal (world units, >= 0) connects to it; the path ends exactly
         at the goal point. max_iterations (>= 1), time_limit (seconds, > 0, inf allowed): the budgets; the
         first one reached ends the run. keep_running: keep sampling after the first solution to shorten it;
-        None: True for 'rrt-star', False for the others. gamma: RRT* radius constant (> 0); None: 1.1 x
-        Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu. robot_radius: obstacles are
-        inflated by it first (world units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the
-        same seed gives the same tree and path bit for bit when the iteration budget ends the run.
+        None: True for 'rrt-star' and 'informed-rrt-star', False for the others. gamma: RRT* radius constant
+        (> 0); None: 1.1 x Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu (Informed RRT*:
+        from the informed set's area once it prunes). robot_radius: obstacles are inflated by it first (world
+        units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the same seed gives the same tree
+        and path bit for bit when the iteration budget ends the run.
         'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);
         Raises ValueError naming the option for a bad value, TypeError for a missing option.
         """
@@ -699,4 +700,4 @@ def segment_is_free(grid: OccupancyGrid, start: typing.Any, end: typing.Any) -> 
     """
 INSERT_MODES: tuple = ('per-scan', 'per-beam')
 NEAREST_NEIGHBORS: tuple = ('gnat', 'sqrt-approx', 'linear')
-PLANNERS: tuple = ('rrt', 'rrt-star', 'rrt-connect')
+PLANNERS: tuple = ('rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star')

@@ -15,7 +15,8 @@ using test::kStart;
 
 namespace {
 
-const PlannerType kAll[] = {PlannerType::Rrt, PlannerType::RrtStar, PlannerType::RrtConnect};
+const PlannerType kAll[] = {PlannerType::Rrt, PlannerType::RrtStar, PlannerType::RrtConnect,
+                            PlannerType::InformedRrtStar};
 
 // Independent of the traversal: points every 0.01 cells along each segment, and the cells they fall in.
 bool dense_samples_free(const OccupancyGrid& grid, const Points2& path) {

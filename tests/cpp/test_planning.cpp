@@ -221,7 +221,7 @@ TEST_CASE("validate names the option as Python spells it and the value as %g doe
 
 TEST_CASE("one name table per option: parsing, naming and the list of canonical names agree") {
     CHECK(planner_type_names() ==
-          std::vector<std::string>{"rrt", "rrt-star", "rrt-connect"});
+          std::vector<std::string>{"rrt", "rrt-star", "rrt-connect", "informed-rrt-star"});
     CHECK(nearest_neighbors_names() == std::vector<std::string>{"gnat", "sqrt-approx", "linear"});
     for (const std::string& name : planner_type_names()) CHECK(planner_type_name(planner_type_from_name(name)) == name);
     for (const std::string& name : nearest_neighbors_names()) {
@@ -230,12 +230,14 @@ TEST_CASE("one name table per option: parsing, naming and the list of canonical 
     CHECK(planner_type_from_name("rrt*") == PlannerType::RrtStar);
     CHECK(nearest_neighbors_from_name("SqrtApprox") == NearestNeighborsType::SqrtApprox);
     CHECK(planner_type_from_name("RRT_Connect") == PlannerType::RrtConnect);
+    CHECK(planner_type_from_name("informed-rrt*") == PlannerType::InformedRrtStar);
     CHECK_THROWS_WITH_AS(planner_type_from_name("prm"),
-                         "planner must be 'rrt', 'rrt-star' or 'rrt-connect', got 'prm'",
+                         "planner must be 'rrt', 'rrt-star', 'rrt-connect' or 'informed-rrt-star', got 'prm'",
                          std::invalid_argument);
     CHECK_THROWS_WITH_AS(nearest_neighbors_from_name("kd"), "nearest must be 'gnat', 'sqrt-approx' or 'linear', got 'kd'",
                          std::invalid_argument);
     CHECK(default_keep_running(PlannerType::RrtStar));
+    CHECK(default_keep_running(PlannerType::InformedRrtStar));
     CHECK_FALSE(default_keep_running(PlannerType::Rrt));
     CHECK_FALSE(default_keep_running(PlannerType::RrtConnect));
 }

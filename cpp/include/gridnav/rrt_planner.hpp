@@ -10,6 +10,9 @@
 // RRT* (Karaman & Frazzoli 2011, Alg. 6) then picks the cheapest collision-free parent among the
 // vertices within r(n) = min(gamma * sqrt(log n / n), step) of x_new (n = vertices in the tree) and
 // rewires those neighbours through x_new where that shortens their path from the start.
+// Informed RRT* (Gammell, Srinivasa & Barfoot 2014) is RRT* that, once it has a solution of length
+// c_best, samples the ellipse with foci start and goal and transverse diameter c_best (direct sampling,
+// informed_sampling.hpp) and prunes the vertices that cannot lie on a shorter path.
 // RRT-Connect (Kuffner & LaValle 2000) grows a tree from the start and one from the goal (rrt_connect.hpp).
 //
 // Reproducible: every random choice comes from one std::mt19937_64 seeded with options.seed, turned
@@ -30,7 +33,7 @@
 
 namespace gridnav {
 
-enum class PlannerType { Rrt, RrtStar, RrtConnect };
+enum class PlannerType { Rrt, RrtStar, RrtConnect, InformedRrtStar };
 
 // OMPL's nearest-neighbour structures. GNAT and Linear are exact (Linear is the brute-force
 // oracle); SqrtApprox is approximate and may pick another vertex than the nearest.
@@ -50,18 +53,19 @@ enum class StopReason {
     InvalidInput,     // nothing was planned (invalid start or goal)
 };
 
-// Names as the CLI and Python spell them: "rrt", "rrt-star", "rrt-connect"; "gnat", "sqrt-approx",
-// "linear"; "solved", "no_path", "invalid_start", "invalid_goal"; "first_solution",
-// "iteration_budget", "time_limit", "invalid_input". The parsers ignore case and also accept '_' for
-// '-' (and "rrt*", "rrtstar", "rrtconnect", "sqrtapprox"), and throw std::invalid_argument naming the option
+// Names as the CLI and Python spell them: "rrt", "rrt-star", "rrt-connect", "informed-rrt-star";
+// "gnat", "sqrt-approx", "linear"; "solved", "no_path", "invalid_start", "invalid_goal";
+// "first_solution", "iteration_budget", "time_limit", "invalid_input". The parsers ignore case and also
+// accept '_' for '-' (and "rrt*", "rrtstar", "rrtconnect", "informed-rrt*", "informedrrtstar",
+// "sqrtapprox"), and throw std::invalid_argument naming the option
 // ("planner", "nearest") and the canonical names for anything else. The *_name functions throw
 // std::invalid_argument for a value that is no enumerator (cast from a bad integer).
 PlannerType planner_type_from_name(const std::string& name);
 NearestNeighborsType nearest_neighbors_from_name(const std::string& name);
 const char* planner_type_name(PlannerType type);
 const char* nearest_neighbors_name(NearestNeighborsType type);
-// Every canonical name, in the order of the enumerators: {"rrt", "rrt-star", "rrt-connect"}
-// and {"gnat", "sqrt-approx", "linear"}. The same table as the
+// Every canonical name, in the order of the enumerators: {"rrt", "rrt-star", "rrt-connect",
+// "informed-rrt-star"} and {"gnat", "sqrt-approx", "linear"}. The same table as the
 // parsers and the names above.
 std::vector<std::string> planner_type_names();
 std::vector<std::string> nearest_neighbors_names();
@@ -84,8 +88,8 @@ struct PlannerOptions {
     std::uint64_t seed = 0;             // the generator's seed
 };
 
-// keep_running's usual choice: true for RRT*, which improves its path while it runs; false for RRT and
-// RRT-Connect, whose first solution is their answer. For front ends that let the
+// keep_running's usual choice: true for RRT* and Informed RRT*, which improve their path while they
+// run; false for RRT and RRT-Connect, whose first solution is their answer. For front ends that let the
 // user leave keep_running unset.
 bool default_keep_running(PlannerType type);
 
@@ -129,7 +133,7 @@ struct PlannerResult {
     double time_to_first_solution_s = std::numeric_limits<double>::quiet_NaN();  // NaN without a solution
     double elapsed_s = 0.0;               // the whole call
     std::vector<Improvement> improvements;  // each decrease of the planner's best length, the first solution first
-    double gamma = std::numeric_limits<double>::quiet_NaN();  // the RRT* constant used; NaN for the others
+    double gamma = std::numeric_limits<double>::quiet_NaN();  // the RRT* constant used last; NaN for the others
 };
 
 // Every planner by name (options.planner). One planner answers any number of queries (plan()).
@@ -152,7 +156,7 @@ public:
     double near_radius(std::size_t n) const;
 
     // Plans from `start` to `goal` (world units). SampleFree draws uniformly from the free cells'
-    // area; with probability goal_bias the sample is the goal point instead. RRT, RRT*:
+    // area; with probability goal_bias the sample is the goal point instead. RRT, RRT*, Informed RRT*:
     // a vertex within goal_radius of the goal whose edge to the goal is free is a solution: the path
     // continues to the goal point. RRT-Connect: a solution is a connection of its two trees. The best
     // solution (shortest path) is returned. Never throws for a bad start or goal (status InvalidStart /

@@ -48,7 +48,7 @@ class PlannerSettings(StrictModel):
     max_iterations: int = Field(50_000, ge=1, description="sample budget")
     time_limit: Seconds = Field(10.0, description="time budget in seconds (inf: none); the first budget reached ends a run")
     keep_running: bool | None = Field(
-        None, description="keep sampling after the first solution (default: yes for RRT*)")
+        None, description="keep sampling after the first solution (default: yes for RRT* and Informed RRT*)")
     gamma: float | None = Field(
         None, gt=0, description="RRT* radius constant (default: 1.1 x Karaman and Frazzoli's bound from the free area)")
     robot_radius: float = Field(0.0, ge=0, description="inflate the obstacles by this radius (a disc robot)")
