@@ -30,6 +30,7 @@ OPTIONS = dict(
     gamma=None,
     robot_radius=0.0,
     seed=1,
+    shortcut=False,
 )
 
 
@@ -304,10 +305,15 @@ def test_rrt_planner_can_be_subclassed_from_python(world):
     np.testing.assert_array_equal(r.nodes, same.plan(START, GOAL).nodes)
 
 
-def test_the_result_reports_the_goal_tree(world):
-    r = _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-connect"}).plan(START, GOAL)
+def test_the_result_reports_the_goal_tree_and_the_shortcut(world):
+    p = _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-connect", "shortcut": True})
+    assert p.shortcut
+    r = p.plan(START, GOAL)
     assert r.goal_nodes.dtype == np.float64 and r.goal_nodes.shape == (len(r.goal_parents), 2)
     assert r.goal_parents.dtype == np.int64 and r.goal_costs.dtype == np.float64
-    for name in ("goal_nodes", "goal_parents", "goal_costs"):
+    assert r.path_before_shortcut.dtype == np.float64 and r.path_before_shortcut.shape[1] == 2
+    assert r.path_length <= r.length_before_shortcut and r.shortcut_time_s > 0
+    for name in ("goal_nodes", "goal_parents", "goal_costs", "path_before_shortcut", "length_before_shortcut",
+                 "shortcut_time_s"):
         with pytest.raises(AttributeError):
             setattr(r, name, 0)

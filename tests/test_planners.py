@@ -1,4 +1,4 @@
-"""Every planner name through the Python API (RRT-Connect, Informed RRT*); every path
+"""Every planner name through the Python API (RRT-Connect, Informed RRT*) and the shortcut; every path
 checked by the independent geometry of the tests."""
 
 import math
@@ -65,7 +65,7 @@ def test_every_planner_is_reproducible_and_its_paths_are_free(world, planner):
 @pytest.mark.parametrize("planner", PLANNERS)
 def test_an_enclosed_goal_gives_no_path_within_the_budget(world, planner, kind):
     grid = enclosed(world, kind)
-    r = gridnav.plan(grid, START, GOAL, planner=planner, seed=1, max_iterations=1500, **FAST)
+    r = gridnav.plan(grid, START, GOAL, planner=planner, seed=1, max_iterations=1500, shortcut=True, **FAST)
     assert r.status == "no_path" and not r.solved
     assert r.path.shape == (0, 2) and math.isnan(r.path_length) and r.improvements.shape == (0, 3)
     assert r.stop_reason == "iteration_budget" and r.iterations == 1500
@@ -128,6 +128,25 @@ def test_informed_rrt_star_starts_as_rrt_star_then_converges_faster(world):
     assert gridnav.RrtPlanner(world, planner="informed-rrt-star").keep_running
 
 
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_the_shortcut_never_lengthens_and_never_clips(world, planner):
+    for seed in (1, 2, 3):
+        kw = dict(planner=planner, seed=seed, max_iterations=1500, **FAST)
+        plain = gridnav.plan(world, START, GOAL, **kw)
+        cut = gridnav.plan(world, START, GOAL, shortcut=True, **kw)
+        check_path(cut, world.cells)
+        np.testing.assert_array_equal(cut.path_before_shortcut, plain.path)
+        assert cut.length_before_shortcut == plain.path_length
+        assert cut.path_length <= plain.path_length
+        assert cut.shortcut_time_s > 0 and plain.shortcut_time_s == 0
+        np.testing.assert_array_equal(plain.path_before_shortcut, plain.path)
+        np.testing.assert_array_equal(cut.nodes, plain.nodes)  # the planner's own result is unchanged
+        again = gridnav.plan(world, START, GOAL, shortcut=True, **kw)
+        np.testing.assert_array_equal(again.path, cut.path)
+        assert cut.path_length < plain.path_length
+    assert not gridnav.RrtPlanner(world).shortcut and gridnav.RrtPlanner(world, shortcut=True).shortcut
+
+
 def test_rrt_and_rrt_star_keep_their_canonical_results(world):
     # As the planner grew them before RRT-Connect and the others joined it (`gridnav run`'s RRT among them).
     rrt = gridnav.plan(world, START, GOAL, seed=1, **FAST)
@@ -137,8 +156,9 @@ def test_rrt_and_rrt_star_keep_their_canonical_results(world):
     assert star.path_length == pytest.approx(744.55608532839335, rel=1e-13) and star.tree_size == 1906
 
 
-def test_a_scenario_plans_with_every_planner(canonical):
+def test_a_scenario_plans_with_every_planner_and_the_shortcut(canonical):
     for planner in PLANNERS:
-        spec = canonical.with_planning(planner=planner, max_iterations=2000).planning
+        spec = canonical.with_planning(planner=planner, max_iterations=2000, shortcut=True).planning
         run = gridnav.run_planning(canonical, spec)
         check_path(run.result, run.occupied)
+        assert run.result.path_length <= run.result.length_before_shortcut

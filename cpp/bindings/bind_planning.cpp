@@ -34,7 +34,8 @@ constexpr const char* kOptionsDoc =
     "(> 0); None: 1.1 x Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu (Informed RRT*:\n"
     "from the informed set's area once it prunes). robot_radius: obstacles are inflated by it first (world\n"
     "units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the same seed gives the same tree\n"
-    "and path bit for bit when the iteration budget ends the run.\n"
+    "and path bit for bit when the iteration budget ends the run. shortcut: shorten the path afterwards by\n"
+    "straight segments the exact check accepts (path_before_shortcut keeps the planner's own).\n"
     "'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);\n"
     "Raises ValueError naming the option for a bad value, TypeError for a missing option.";
 
@@ -57,7 +58,7 @@ std::uint64_t parse_seed(py::handle h) {
 PlannerOptions make_options(const std::string& planner, const std::string& nearest, double step, double goal_bias,
                             double goal_radius, long long max_iterations, double time_limit,
                             std::optional<bool> keep_running, std::optional<double> gamma, double robot_radius,
-                            py::handle seed) {
+                            py::handle seed, bool shortcut) {
     PlannerOptions o;
     try {
         o.planner = planner_type_from_name(planner);
@@ -74,6 +75,7 @@ PlannerOptions make_options(const std::string& planner, const std::string& neare
     o.gamma = gamma;
     o.robot_radius = robot_radius;
     o.seed = parse_seed(seed);
+    o.shortcut = shortcut;
     validate(o);
     return o;
 }
@@ -168,7 +170,14 @@ void bind_planning(py::module_& m) {
                                "Sum of the path's segment lengths (world units); nan unless solved.")
         .def_property_readonly("tree_size", [](const PlannerResult& r) { return r.nodes.rows(); },
                                "N: the number of the start tree's vertices (rows of nodes).")
-
+        .def_property_readonly("path_before_shortcut",
+                               [](const PlannerResult& r) { return points_array(r.path_before_shortcut); },
+                               "float64 (K, 2): the path as the planner found it; equal to path when shortcut\n"
+                               "is off.")
+        .def_readonly("length_before_shortcut", &PlannerResult::length_before_shortcut,
+                      "The length of path_before_shortcut; nan unless solved.")
+        .def_readonly("shortcut_time_s", &PlannerResult::shortcut_time_s,
+                      "Seconds the shortcut took (0 when off); included in elapsed_s.")
 
         .def_readonly("iterations", &PlannerResult::iterations, "Samples drawn.")
         .def_readonly("first_solution_iteration", &PlannerResult::first_solution_iteration,
@@ -206,15 +215,15 @@ void bind_planning(py::module_& m) {
     rrt.def(py::init([](const OccupancyGrid& grid, const std::string& planner, const std::string& nearest,
                          double step, double goal_bias, double goal_radius, long long max_iterations,
                          double time_limit, std::optional<bool> keep_running, std::optional<double> gamma,
-                         double robot_radius, py::handle seed) {
+                         double robot_radius, py::handle seed, bool shortcut) {
                  const PlannerOptions o = make_options(planner, nearest, step, goal_bias, goal_radius, max_iterations,
-                                                       time_limit, keep_running, gamma, robot_radius, seed);
+                                                       time_limit, keep_running, gamma, robot_radius, seed, shortcut);
                  py::gil_scoped_release release;  // inflation and the free cells
                  return RrtPlanner(grid, o);
              }),
              py::arg("grid"), py::kw_only(), py::arg("planner"), py::arg("nearest"), py::arg("step"), py::arg("goal_bias"), py::arg("goal_radius"), py::arg("max_iterations"),
              py::arg("time_limit"), py::arg("keep_running").none(true), py::arg("gamma").none(true),
-             py::arg("robot_radius"), py::arg("seed"), kOptionsDoc)
+             py::arg("robot_radius"), py::arg("seed"), py::arg("shortcut"), kOptionsDoc)
         .def("plan", [](const RrtPlanner& p, py::handle start, py::handle goal) { return checked_plan(p, start, goal, "RrtPlanner.plan"); },
              py::arg("start"), py::arg("goal"),
              "Plan from start to goal, each (x, y) in world units. Raises ValueError for a start or goal that\n"
@@ -239,6 +248,7 @@ void bind_planning(py::module_& m) {
                "Whether sampling goes on after the first solution (None resolved to the planner's choice).");
     def_option(rrt, "robot_radius", &PlannerOptions::robot_radius, "The radius the obstacles were inflated by.");
     def_option(rrt, "seed", &PlannerOptions::seed, "The generator's seed.");
+    def_option(rrt, "shortcut", &PlannerOptions::shortcut, "Whether the path is shortcut after planning.");
 
     py::class_<AnyAngleOptimum>(m, "AnyAngleOptimum",
                                 "The shortest path of straight segments that segment_is_free accepts, from\n"

@@ -14,6 +14,7 @@
 
 #include "gridnav/distance_transform.hpp"
 #include "gridnav/informed_sampling.hpp"
+#include "gridnav/path_shortcut.hpp"
 #include "gridnav/planning_query.hpp"
 #include "gridnav/portable_random.hpp"
 #include "gridnav/rrt_connect.hpp"
@@ -441,6 +442,7 @@ PlannerResult RrtPlanner::plan(const Vector2& start, const Vector2& goal) const 
         r.status = PlannerStatus::InvalidStart;
     }
     if (!r.message.empty()) {
+        r.path_before_shortcut = r.path;
         r.elapsed_s = q.seconds();
         return r;
     }
@@ -449,6 +451,16 @@ PlannerResult RrtPlanner::plan(const Vector2& start, const Vector2& goal) const 
     switch (o.planner) {
         case PlannerType::RrtConnect: rrt_connect(q, rng, r); break;
         default: RrtSearch(q, rng, gamma_, free_area(), r).run(); break;
+    }
+    // The shortcut draws from the same generator, after the planner: the planner's own result does not
+    // depend on whether the shortcut is on.
+    r.path_before_shortcut = r.path;
+    r.length_before_shortcut = r.path_length;
+    if (o.shortcut && r.status == PlannerStatus::Solved) {
+        const double t = q.seconds();
+        r.path = shortcut_path(*grid_, r.path, rng);
+        r.path_length = polyline_length(r.path);
+        r.shortcut_time_s = q.seconds() - t;
     }
     r.elapsed_s = q.seconds();
     return r;

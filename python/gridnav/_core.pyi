@@ -392,6 +392,11 @@ class PlannerResult:
         Samples drawn.
         """
     @property
+    def length_before_shortcut(self) -> float:
+        """
+        The length of path_before_shortcut; nan unless solved.
+        """
+    @property
     def nodes(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         float64 (N, 2): the vertices of the tree grown from the start (RRT-Connect's start tree); row 0
@@ -409,9 +414,20 @@ class PlannerResult:
         (0, 2) unless solved.
         """
     @property
+    def path_before_shortcut(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (K, 2): the path as the planner found it; equal to path when shortcut
+        is off.
+        """
+    @property
     def path_length(self) -> float:
         """
         Sum of the path's segment lengths (world units); nan unless solved.
+        """
+    @property
+    def shortcut_time_s(self) -> float:
+        """
+        Seconds the shortcut took (0 when off); included in elapsed_s.
         """
     @property
     def solved(self) -> bool:
@@ -444,7 +460,7 @@ class RrtPlanner:
     on an OccupancyGrid, with straight edges checked by the exact traversal and OMPL's
     nearest-neighbour structures.
     """
-    def __init__(self, grid: OccupancyGrid, *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, robot_radius: typing.SupportsFloat | typing.SupportsIndex, seed: typing.Any) -> None:
+    def __init__(self, grid: OccupancyGrid, *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, robot_radius: typing.SupportsFloat | typing.SupportsIndex, seed: typing.Any, shortcut: bool) -> None:
         """
         Every option is a required keyword argument.
         planner: 'rrt', 'rrt-star', 'rrt-connect' or 'informed-rrt-star' (PLANNERS).
@@ -458,7 +474,8 @@ class RrtPlanner:
         (> 0); None: 1.1 x Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu (Informed RRT*:
         from the informed set's area once it prunes). robot_radius: obstacles are inflated by it first (world
         units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the same seed gives the same tree
-        and path bit for bit when the iteration budget ends the run.
+        and path bit for bit when the iteration budget ends the run. shortcut: shorten the path afterwards by
+        straight segments the exact check accepts (path_before_shortcut keeps the planner's own).
         'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);
         Raises ValueError naming the option for a bad value, TypeError for a missing option.
         """
@@ -525,6 +542,11 @@ class RrtPlanner:
     def seed(self) -> int:
         """
         The generator's seed.
+        """
+    @property
+    def shortcut(self) -> bool:
+        """
+        Whether the path is shortcut after planning.
         """
     @property
     def step(self) -> float:

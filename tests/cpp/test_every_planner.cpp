@@ -55,7 +55,9 @@ TEST_CASE("every planner: an enclosed goal gives no path within the budget, behi
     for (const OccupancyGrid& world : {test::goal_in_a_box(), test::goal_in_a_diamond()}) {
         for (PlannerType type : kAll) {
             CAPTURE(planner_type_name(type));
-            const PlannerResult r = plan(world, kStart, kGoal, test::options(type, 3, 1200));
+            PlannerOptions o = test::options(type, 3, 1200);
+            o.shortcut = true;  // nothing to shortcut
+            const PlannerResult r = plan(world, kStart, kGoal, o);
             CHECK(r.status == PlannerStatus::NoPath);
             CHECK(r.path.rows() == 0);
             CHECK(std::isnan(r.path_length));

@@ -14,6 +14,7 @@
 // c_best, samples the ellipse with foci start and goal and transverse diameter c_best (direct sampling,
 // informed_sampling.hpp) and prunes the vertices that cannot lie on a shorter path.
 // RRT-Connect (Kuffner & LaValle 2000) grows a tree from the start and one from the goal (rrt_connect.hpp).
+// Every planner may shortcut its path afterwards (options.shortcut, path_shortcut.hpp).
 //
 // Reproducible: every random choice comes from one std::mt19937_64 seeded with options.seed, turned
 // into doubles as (bits >> 11) * 2^-53 and into cell indices by multiplication, never through the
@@ -81,11 +82,12 @@ struct PlannerOptions {
     double goal_bias = 0.05;            // probability that a sample is the goal point; in [0, 1]
     double goal_radius = 10.0;          // a vertex within this distance of the goal may connect to it; >= 0
     long long max_iterations = 20000;   // samples drawn at most; >= 1
-    double time_limit_s = 5.0;          // wall-clock budget in seconds; > 0 (+inf allowed)
+    double time_limit_s = 5.0;          // wall-clock budget of the planning in seconds; > 0 (+inf allowed)
     bool keep_running = false;          // keep sampling after the first solution, to shorten it
     std::optional<double> gamma;        // RRT* radius constant; > 0; unset = default_rrt_star_gamma(free area)
     double robot_radius = 0.0;          // obstacles are inflated by it (inflate_obstacles); >= 0
     std::uint64_t seed = 0;             // the generator's seed
+    bool shortcut = false;              // shortcut the path after planning (path_shortcut.hpp)
 };
 
 // keep_running's usual choice: true for RRT* and Informed RRT*, which improve their path while they
@@ -131,9 +133,14 @@ struct PlannerResult {
     long long iterations = 0;             // samples drawn
     long long first_solution_iteration = -1;
     double time_to_first_solution_s = std::numeric_limits<double>::quiet_NaN();  // NaN without a solution
-    double elapsed_s = 0.0;               // the whole call
+    double elapsed_s = 0.0;               // the whole call, the shortcut included
     std::vector<Improvement> improvements;  // each decrease of the planner's best length, the first solution first
     double gamma = std::numeric_limits<double>::quiet_NaN();  // the RRT* constant used last; NaN for the others
+    // The path as the planner found it, before options.shortcut; equal to path and path_length when the
+    // shortcut is off or nothing was solved.
+    Points2 path_before_shortcut;
+    double length_before_shortcut = std::numeric_limits<double>::quiet_NaN();
+    double shortcut_time_s = 0.0;         // seconds the shortcut took (0 when off)
 };
 
 // Every planner by name (options.planner). One planner answers any number of queries (plan()).
@@ -159,8 +166,9 @@ public:
     // area; with probability goal_bias the sample is the goal point instead. RRT, RRT*, Informed RRT*:
     // a vertex within goal_radius of the goal whose edge to the goal is free is a solution: the path
     // continues to the goal point. RRT-Connect: a solution is a connection of its two trees. The best
-    // solution (shortest path) is returned. Never throws for a bad start or goal (status InvalidStart /
-    // InvalidGoal) and never runs past its budgets.
+    // solution (shortest path) is returned, then shortcut when options.shortcut is set. Never throws
+    // for a bad start or goal (status InvalidStart / InvalidGoal), and the planning never runs past its
+    // budgets (the shortcut runs after them, its time in shortcut_time_s).
     PlannerResult plan(const Vector2& start, const Vector2& goal) const;
 
 private:

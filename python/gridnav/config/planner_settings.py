@@ -53,6 +53,8 @@ class PlannerSettings(StrictModel):
         None, gt=0, description="RRT* radius constant (default: 1.1 x Karaman and Frazzoli's bound from the free area)")
     robot_radius: float = Field(0.0, ge=0, description="inflate the obstacles by this radius (a disc robot)")
     seed: int = Field(1, ge=0, lt=2**64, description="the generator's seed; the same seed gives the same tree")
+    shortcut: bool = Field(
+        False, description="shorten the path afterwards by straight segments the exact check accepts")
 
     def core_options(self) -> dict[str, Any]:
         """The keyword arguments of the core's RrtPlanner."""
