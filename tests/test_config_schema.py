@@ -43,7 +43,8 @@ MISTAKES = [
     ("[210, 300, 90]", "[210, nan, 90]", r"mapping\.poses\[0\]\[1\] must be a finite number, got nan"),
     # choices are literal sets, ranges are checked, types are not coerced
     ('planner = "rrt" ', 'planner = "rrt*" ',
-     r"planning\.planner must be one of 'rrt', 'rrt-star', 'rrt-connect' or 'informed-rrt-star', got 'rrt\*'"),
+     r"planning\.planner must be one of 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or 'any-angle', "
+     r"got 'rrt\*'"),
     ('mode = "per-scan"', 'mode = "per_scan"', r"mapping\.mode must be one of 'per-scan' or 'per-beam', got 'per_scan'"),
     ("goal_bias = 0.05", "goal_bias = 1.5", r"planning\.goal_bias must be <= 1, got 1\.5"),
     ("width = 1000", "width = 1000.0", r"world\.width must be an integer, got 1000\.0"),

@@ -216,7 +216,7 @@ def test_the_module_level_plan_function_is_gone():
 
 
 def test_the_canonical_names_come_from_the_core():
-    assert _core.PLANNERS == ("rrt", "rrt-star", "rrt-connect", "informed-rrt-star")
+    assert _core.PLANNERS == ("rrt", "rrt-star", "rrt-connect", "informed-rrt-star", "any-angle")
     assert _core.NEAREST_NEIGHBORS == ("gnat", "sqrt-approx", "linear")
 
 
@@ -244,7 +244,8 @@ def test_none_means_the_planners_own_choice(world):
     star = _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-star"})
     assert star.keep_running
     assert _core.RrtPlanner(world, **{**OPTIONS, "planner": "informed-rrt-star"}).keep_running
-    assert not _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-connect"}).keep_running
+    for planner in ("rrt-connect", "any-angle"):
+        assert not _core.RrtPlanner(world, **{**OPTIONS, "planner": planner}).keep_running
     assert star.gamma == pytest.approx(_core.default_rrt_star_gamma(star.free_area))
     assert _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-star", "gamma": 500.0}).gamma == 500.0
     assert _core.RrtPlanner(world, **{**OPTIONS, "keep_running": True}).keep_running
@@ -263,8 +264,8 @@ def test_none_means_the_planners_own_choice(world):
         ("gamma", 0.0, "RrtPlanner: gamma must be > 0 when given, got 0"),
         ("gamma", -3.0, "RrtPlanner: gamma must be > 0 when given, got -3"),
         ("robot_radius", -1.0, "RrtPlanner: robot_radius must be >= 0, got -1"),
-        ("planner", "prm", "RrtPlanner: planner must be 'rrt', 'rrt-star', 'rrt-connect' or 'informed-rrt-star', "
-                           "got 'prm'"),
+        ("planner", "prm", "RrtPlanner: planner must be 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or "
+                           "'any-angle', got 'prm'"),
         ("nearest", "kd-tree", "RrtPlanner: nearest must be 'gnat', 'sqrt-approx' or 'linear', got 'kd-tree'"),
         ("seed", -1, "RrtPlanner: seed must be an integer in [0, 2^64), got -1"),
     ],
@@ -317,3 +318,5 @@ def test_the_result_reports_the_goal_tree_and_the_shortcut(world):
                  "shortcut_time_s"):
         with pytest.raises(AttributeError):
             setattr(r, name, 0)
+    exact = _core.RrtPlanner(world, **{**OPTIONS, "planner": "any-angle"}).plan(START, GOAL)
+    assert exact.stop_reason == "search_complete" and exact.tree_size == 0

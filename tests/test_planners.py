@@ -1,5 +1,5 @@
-"""Every planner name through the Python API (RRT-Connect, Informed RRT*) and the shortcut; every path
-checked by the independent geometry of the tests."""
+"""Every planner name through the Python API (RRT-Connect, Informed RRT*, the exact optimum) and the
+shortcut; every path checked by the independent geometry of the tests."""
 
 import math
 
@@ -16,6 +16,7 @@ GOAL = (658.0, 435.0)
 ORIGIN = (0.5, 0.5)
 OPTIMUM = math.dist(START, (249.5, 500.5)) + (500.5 - 249.5) + math.dist((500.5, 500.5), GOAL)
 FAST = dict(time_limit=math.inf)  # the iteration budget decides, so results are reproducible
+SAMPLING = tuple(p for p in PLANNERS if p != "any-angle")
 
 
 @pytest.fixture(scope="module")
@@ -68,10 +69,13 @@ def test_an_enclosed_goal_gives_no_path_within_the_budget(world, planner, kind):
     r = gridnav.plan(grid, START, GOAL, planner=planner, seed=1, max_iterations=1500, shortcut=True, **FAST)
     assert r.status == "no_path" and not r.solved
     assert r.path.shape == (0, 2) and math.isnan(r.path_length) and r.improvements.shape == (0, 3)
-    assert r.stop_reason == "iteration_budget" and r.iterations == 1500
+    if planner == "any-angle":
+        assert r.stop_reason == "search_complete" and r.iterations == 0
+    else:
+        assert r.stop_reason == "iteration_budget" and r.iterations == 1500
 
 
-@pytest.mark.parametrize("planner", PLANNERS)
+@pytest.mark.parametrize("planner", SAMPLING)
 def test_the_clock_ends_every_sampling_planner(world, planner):
     r = gridnav.plan(enclosed(world, "box"), START, GOAL, planner=planner, seed=1, max_iterations=10**15,
                      time_limit=0.05)
@@ -102,7 +106,7 @@ def test_rrt_connect_grows_a_start_tree_and_a_goal_tree(world):
 
 
 def test_the_other_planners_have_no_goal_tree(world):
-    for planner in ("rrt", "rrt-star", "informed-rrt-star"):
+    for planner in ("rrt", "rrt-star", "informed-rrt-star", "any-angle"):
         r = gridnav.plan(world, START, GOAL, planner=planner, seed=1, max_iterations=500, **FAST)
         assert r.goal_nodes.shape == (0, 2) and r.goal_parents.shape == (0,) and r.goal_costs.shape == (0,)
 
@@ -143,8 +147,26 @@ def test_the_shortcut_never_lengthens_and_never_clips(world, planner):
         np.testing.assert_array_equal(cut.nodes, plain.nodes)  # the planner's own result is unchanged
         again = gridnav.plan(world, START, GOAL, shortcut=True, **kw)
         np.testing.assert_array_equal(again.path, cut.path)
-        assert cut.path_length < plain.path_length
+        if planner != "any-angle":
+            assert cut.path_length < plain.path_length
     assert not gridnav.RrtPlanner(world).shortcut and gridnav.RrtPlanner(world, shortcut=True).shortcut
+
+
+def test_any_angle_is_the_exact_shortest_path(world):
+    r = gridnav.plan(world, START, GOAL, planner="any-angle")
+    length, vertices = gridnav.shortest_path(world, START, GOAL)
+    assert r.status == "solved" and r.stop_reason == "search_complete"
+    assert r.path_length == pytest.approx(length, rel=1e-15)
+    np.testing.assert_array_equal(r.path, vertices)
+    assert OPTIMUM <= r.path_length <= OPTIMUM + 1e-5
+    assert r.tree_size == 0 and r.nodes.shape == (0, 2) and r.iterations == 0
+    assert r.first_solution_iteration == 0 and r.improvements.shape == (1, 3)
+    check_path(r, world.cells)
+    # With a robot radius it plans on the inflated grid, like every planner.
+    wide = gridnav.plan(world, START, GOAL, planner="any-angle", robot_radius=6.0)
+    assert wide.path_length > r.path_length
+    with pytest.raises(ValueError, match="start .* occupied"):
+        gridnav.plan(world, (300, 300), GOAL, planner="any-angle")
 
 
 def test_rrt_and_rrt_star_keep_their_canonical_results(world):

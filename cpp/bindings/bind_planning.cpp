@@ -1,5 +1,5 @@
-// Bindings of the planners (RRT, RRT*, RRT-Connect, Informed RRT*), the any-angle optimum, the edge check
-// and the distance transform. The planner's options have no defaults here and no checks of their own: the Python
+// Bindings of the planners (RRT, RRT*, RRT-Connect, Informed RRT*, the any-angle optimum as a planner), the
+// optimum itself, the edge check and the distance transform. The planner's options have no defaults here and no checks of their own: the Python
 // package owns the defaults, the core's validate() the checks.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -23,7 +23,7 @@ namespace {
 
 constexpr const char* kOptionsDoc =
     "Every option is a required keyword argument.\n"
-    "planner: 'rrt', 'rrt-star', 'rrt-connect' or 'informed-rrt-star' (PLANNERS).\n"
+    "planner: 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or 'any-angle' (PLANNERS).\n"
     "nearest: OMPL's nearest-neighbour structure, 'gnat' (exact), 'sqrt-approx' (approximate) or 'linear'\n"
     "(exact brute force) (NEAREST_NEIGHBORS). step: maximum edge length (world units, > 0).\n"
     "goal_bias: probability in [0, 1] that a sample is the goal point.\n"
@@ -37,6 +37,8 @@ constexpr const char* kOptionsDoc =
     "and path bit for bit when the iteration budget ends the run. shortcut: shorten the path afterwards by\n"
     "straight segments the exact check accepts (path_before_shortcut keeps the planner's own).\n"
     "'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);\n"
+    "'any-angle' is the exact optimum: it uses robot_radius, shortcut and (for the shortcut) seed, and no\n"
+    "budget.\n"
     "Raises ValueError naming the option for a bad value, TypeError for a missing option.";
 
 std::uint64_t parse_seed(py::handle h) {
@@ -148,7 +150,7 @@ void bind_planning(py::module_& m) {
     def_tree(result, {"nodes", "parents", "costs"}, &PlannerResult::nodes, &PlannerResult::parents,
              &PlannerResult::costs,
              {"float64 (N, 2): the vertices of the tree grown from the start (RRT-Connect's start tree); row 0\n"
-              "is the start.",
+              "is the start; (0, 2) for 'any-angle'.",
               "int64 (N,): each vertex's parent index in nodes, -1 for the root.",
               "float64 (N,): length of the tree path from the start to each vertex."});
     def_tree(result, {"goal_nodes", "goal_parents", "goal_costs"}, &PlannerResult::goal_nodes,
@@ -162,7 +164,7 @@ void bind_planning(py::module_& m) {
         .def_property_readonly("solved", [](const PlannerResult& r) { return r.status == PlannerStatus::Solved; },
                                "True when status is 'solved'.")
         .def_property_readonly("stop_reason", [](const PlannerResult& r) { return stop_reason_name(r.stop_reason); },
-                               "'first_solution', 'iteration_budget' or 'time_limit'.")
+                               "'first_solution', 'iteration_budget', 'time_limit', or 'search_complete' (any-angle).")
         .def_property_readonly("path", [](const PlannerResult& r) { return points_array(r.path); },
                                "float64 (K, 2): the path from the start point to exactly the goal point;\n"
                                "(0, 2) unless solved.")
@@ -209,9 +211,9 @@ void bind_planning(py::module_& m) {
         });
 
     py::class_<RrtPlanner> rrt(m, "RrtPlanner",
-                               "The sampling planners (RRT, RRT*, RRT-Connect, Informed RRT*) for a point robot\n"
-                               "on an OccupancyGrid, with straight edges checked by the exact traversal and OMPL's\n"
-                               "nearest-neighbour structures.");
+                               "The sampling planners (RRT, RRT*, RRT-Connect, Informed RRT*) and the exact\n"
+                               "any-angle optimum for a point robot on an OccupancyGrid, with straight edges checked\n"
+                               "by the exact traversal and OMPL's nearest-neighbour structures.");
     rrt.def(py::init([](const OccupancyGrid& grid, const std::string& planner, const std::string& nearest,
                          double step, double goal_bias, double goal_radius, long long max_iterations,
                          double time_limit, std::optional<bool> keep_running, std::optional<double> gamma,

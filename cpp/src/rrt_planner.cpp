@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/any_angle_optimum.hpp"
 #include "gridnav/distance_transform.hpp"
 #include "gridnav/informed_sampling.hpp"
 #include "gridnav/path_shortcut.hpp"
@@ -73,6 +74,7 @@ constexpr NameEntry<PlannerType> kPlannerNames[] = {
     {PlannerType::RrtStar, {"rrt-star", "rrt*", "rrtstar"}},
     {PlannerType::RrtConnect, {"rrt-connect", "rrtconnect"}},
     {PlannerType::InformedRrtStar, {"informed-rrt-star", "informed-rrt*", "informedrrtstar"}},
+    {PlannerType::AnyAngle, {"any-angle", "anyangle"}},
 };
 
 constexpr NameEntry<NearestNeighborsType> kNearestNames[] = {
@@ -141,6 +143,7 @@ const char* stop_reason_name(StopReason reason) {
         case StopReason::FirstSolution: return "first_solution";
         case StopReason::IterationBudget: return "iteration_budget";
         case StopReason::TimeLimit: return "time_limit";
+        case StopReason::SearchComplete: return "search_complete";
         default: return "invalid_input";
     }
 }
@@ -405,6 +408,20 @@ private:
     std::vector<std::size_t> neighbours_;
 };
 
+// The exact optimum as a planner's result: no tree, no samples.
+void plan_any_angle(const PlanningQuery& q, PlannerResult& r) {
+    const AnyAngleOptimum optimum = any_angle_optimum(q.grid, q.start, q.goal);
+    r.stop_reason = StopReason::SearchComplete;
+    if (!std::isfinite(optimum.length)) {
+        r.status = PlannerStatus::NoPath;
+        return;
+    }
+    std::vector<Vector2> points;
+    for (Eigen::Index i = 0; i < optimum.path.rows(); ++i) points.push_back(optimum.path.row(i).transpose());
+    record_improvement(r, 0, q.seconds(), polyline_length(optimum.path));
+    set_solved_path(r, points);
+}
+
 }  // namespace
 
 double PlanningQuery::seconds() const { return std::chrono::duration<double>(Clock::now() - started).count(); }
@@ -450,6 +467,7 @@ PlannerResult RrtPlanner::plan(const Vector2& start, const Vector2& goal) const 
     std::mt19937_64 rng(o.seed);
     switch (o.planner) {
         case PlannerType::RrtConnect: rrt_connect(q, rng, r); break;
+        case PlannerType::AnyAngle: plan_any_angle(q, r); break;
         default: RrtSearch(q, rng, gamma_, free_area(), r).run(); break;
     }
     // The shortcut draws from the same generator, after the planner: the planner's own result does not

@@ -400,7 +400,7 @@ class PlannerResult:
     def nodes(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         float64 (N, 2): the vertices of the tree grown from the start (RRT-Connect's start tree); row 0
-        is the start.
+        is the start; (0, 2) for 'any-angle'.
         """
     @property
     def parents(self) -> numpy.typing.NDArray[numpy.int64]:
@@ -442,7 +442,7 @@ class PlannerResult:
     @property
     def stop_reason(self) -> str:
         """
-        'first_solution', 'iteration_budget' or 'time_limit'.
+        'first_solution', 'iteration_budget', 'time_limit', or 'search_complete' (any-angle).
         """
     @property
     def time_to_first_solution_s(self) -> float:
@@ -456,14 +456,14 @@ class PlannerResult:
         """
 class RrtPlanner:
     """
-    The sampling planners (RRT, RRT*, RRT-Connect, Informed RRT*) for a point robot
-    on an OccupancyGrid, with straight edges checked by the exact traversal and OMPL's
-    nearest-neighbour structures.
+    The sampling planners (RRT, RRT*, RRT-Connect, Informed RRT*) and the exact
+    any-angle optimum for a point robot on an OccupancyGrid, with straight edges checked
+    by the exact traversal and OMPL's nearest-neighbour structures.
     """
     def __init__(self, grid: OccupancyGrid, *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, robot_radius: typing.SupportsFloat | typing.SupportsIndex, seed: typing.Any, shortcut: bool) -> None:
         """
         Every option is a required keyword argument.
-        planner: 'rrt', 'rrt-star', 'rrt-connect' or 'informed-rrt-star' (PLANNERS).
+        planner: 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or 'any-angle' (PLANNERS).
         nearest: OMPL's nearest-neighbour structure, 'gnat' (exact), 'sqrt-approx' (approximate) or 'linear'
         (exact brute force) (NEAREST_NEIGHBORS). step: maximum edge length (world units, > 0).
         goal_bias: probability in [0, 1] that a sample is the goal point.
@@ -477,6 +477,8 @@ class RrtPlanner:
         and path bit for bit when the iteration budget ends the run. shortcut: shorten the path afterwards by
         straight segments the exact check accepts (path_before_shortcut keeps the planner's own).
         'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);
+        'any-angle' is the exact optimum: it uses robot_radius, shortcut and (for the shortcut) seed, and no
+        budget.
         Raises ValueError naming the option for a bad value, TypeError for a missing option.
         """
     def near_radius(self, n: typing.SupportsInt | typing.SupportsIndex) -> float:
@@ -722,4 +724,4 @@ def segment_is_free(grid: OccupancyGrid, start: typing.Any, end: typing.Any) -> 
     """
 INSERT_MODES: tuple = ('per-scan', 'per-beam')
 NEAREST_NEIGHBORS: tuple = ('gnat', 'sqrt-approx', 'linear')
-PLANNERS: tuple = ('rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star')
+PLANNERS: tuple = ('rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star', 'any-angle')

@@ -54,6 +54,7 @@ inline void check_solution(const OccupancyGrid& world, const PlannerResult& r, c
     CHECK(r.path_length == doctest::Approx(length).epsilon(1e-12));
     CHECK(r.path_length >= distance(start, goal));
     CHECK(r.parents.size() == static_cast<std::size_t>(r.nodes.rows()));
+    if (r.nodes.rows() == 0) return;  // "any-angle" grows no tree
     CHECK(r.parents[0] == -1);
     for (std::size_t i = 1; i < r.parents.size(); ++i) {
         REQUIRE(r.parents[i] >= 0);

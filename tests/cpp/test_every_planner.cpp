@@ -16,7 +16,9 @@ using test::kStart;
 namespace {
 
 const PlannerType kAll[] = {PlannerType::Rrt, PlannerType::RrtStar, PlannerType::RrtConnect,
-                            PlannerType::InformedRrtStar};
+                            PlannerType::InformedRrtStar, PlannerType::AnyAngle};
+
+bool samples_budget(PlannerType type) { return type != PlannerType::AnyAngle; }
 
 // Independent of the traversal: points every 0.01 cells along each segment, and the cells they fall in.
 bool dense_samples_free(const OccupancyGrid& grid, const Points2& path) {
@@ -63,15 +65,20 @@ TEST_CASE("every planner: an enclosed goal gives no path within the budget, behi
             CHECK(std::isnan(r.path_length));
             CHECK(r.improvements.empty());
             CHECK(std::isnan(r.time_to_first_solution_s));
-            CHECK(r.stop_reason == StopReason::IterationBudget);
-            CHECK(r.iterations == 1200);
+            if (samples_budget(type)) {
+                CHECK(r.stop_reason == StopReason::IterationBudget);
+                CHECK(r.iterations == 1200);
+            } else {
+                CHECK(r.stop_reason == StopReason::SearchComplete);
+            }
         }
     }
 }
 
-TEST_CASE("every planner: the clock ends a run whose iteration budget would take too long") {
+TEST_CASE("every sampling planner: the clock ends a run whose iteration budget would take too long") {
     const OccupancyGrid world = test::goal_in_a_box();
     for (PlannerType type : kAll) {
+        if (!samples_budget(type)) continue;
         CAPTURE(planner_type_name(type));
         PlannerOptions o = test::options(type, 3, 1000000000000LL);
         o.time_limit_s = 0.05;
@@ -84,9 +91,10 @@ TEST_CASE("every planner: the clock ends a run whose iteration budget would take
     }
 }
 
-TEST_CASE("every planner that keeps running uses its whole iteration budget") {
+TEST_CASE("every sampling planner that keeps running uses its whole iteration budget") {
     const OccupancyGrid world = test::canonical_world();
     for (PlannerType type : kAll) {
+        if (!samples_budget(type)) continue;
         CAPTURE(planner_type_name(type));
         PlannerOptions o = test::options(type, 5, 2500);
         o.keep_running = true;

@@ -77,7 +77,7 @@ TEST_CASE("shortcut_path straightens a zigzag in free space and bends only where
 TEST_CASE("the planners' shortcut: never longer, always free, reported apart, the planner's result unchanged") {
     const OccupancyGrid world = test::canonical_world();
     for (PlannerType type : {PlannerType::Rrt, PlannerType::RrtStar, PlannerType::RrtConnect,
-                             PlannerType::InformedRrtStar}) {
+                             PlannerType::InformedRrtStar, PlannerType::AnyAngle}) {
         for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
             CAPTURE(planner_type_name(type));
             CAPTURE(seed);
@@ -101,7 +101,7 @@ TEST_CASE("the planners' shortcut: never longer, always free, reported apart, th
             }
             const PlannerResult again = plan(world, kStart, kGoal, o);
             CHECK(again.path == cut.path);
-            CHECK(cut.path_length < plain.path_length);
+            if (type != PlannerType::AnyAngle) CHECK(cut.path_length < plain.path_length);
         }
     }
 }

@@ -14,6 +14,7 @@
 // c_best, samples the ellipse with foci start and goal and transverse diameter c_best (direct sampling,
 // informed_sampling.hpp) and prunes the vertices that cannot lie on a shorter path.
 // RRT-Connect (Kuffner & LaValle 2000) grows a tree from the start and one from the goal (rrt_connect.hpp).
+// "any-angle" is no sampling planner: the exact optimum (any_angle_optimum.hpp) as a PlannerResult.
 // Every planner may shortcut its path afterwards (options.shortcut, path_shortcut.hpp).
 //
 // Reproducible: every random choice comes from one std::mt19937_64 seeded with options.seed, turned
@@ -34,7 +35,7 @@
 
 namespace gridnav {
 
-enum class PlannerType { Rrt, RrtStar, RrtConnect, InformedRrtStar };
+enum class PlannerType { Rrt, RrtStar, RrtConnect, InformedRrtStar, AnyAngle };
 
 // OMPL's nearest-neighbour structures. GNAT and Linear are exact (Linear is the brute-force
 // oracle); SqrtApprox is approximate and may pick another vertex than the nearest.
@@ -52,13 +53,14 @@ enum class StopReason {
     IterationBudget,  // max_iterations samples drawn
     TimeLimit,        // time_limit_s elapsed
     InvalidInput,     // nothing was planned (invalid start or goal)
+    SearchComplete,   // an exact search ("any-angle") ran to its end: the optimum, or proof that none exists
 };
 
-// Names as the CLI and Python spell them: "rrt", "rrt-star", "rrt-connect", "informed-rrt-star";
-// "gnat", "sqrt-approx", "linear"; "solved", "no_path", "invalid_start", "invalid_goal";
-// "first_solution", "iteration_budget", "time_limit", "invalid_input". The parsers ignore case and also
-// accept '_' for '-' (and "rrt*", "rrtstar", "rrtconnect", "informed-rrt*", "informedrrtstar",
-// "sqrtapprox"), and throw std::invalid_argument naming the option
+// Names as the CLI and Python spell them: "rrt", "rrt-star", "rrt-connect", "informed-rrt-star",
+// "any-angle"; "gnat", "sqrt-approx", "linear"; "solved", "no_path", "invalid_start", "invalid_goal";
+// "first_solution", "iteration_budget", "time_limit", "invalid_input", "search_complete". The parsers
+// ignore case and also accept '_' for '-' (and "rrt*", "rrtstar", "rrtconnect", "informed-rrt*",
+// "informedrrtstar", "anyangle", "sqrtapprox"), and throw std::invalid_argument naming the option
 // ("planner", "nearest") and the canonical names for anything else. The *_name functions throw
 // std::invalid_argument for a value that is no enumerator (cast from a bad integer).
 PlannerType planner_type_from_name(const std::string& name);
@@ -66,7 +68,7 @@ NearestNeighborsType nearest_neighbors_from_name(const std::string& name);
 const char* planner_type_name(PlannerType type);
 const char* nearest_neighbors_name(NearestNeighborsType type);
 // Every canonical name, in the order of the enumerators: {"rrt", "rrt-star", "rrt-connect",
-// "informed-rrt-star"} and {"gnat", "sqrt-approx", "linear"}. The same table as the
+// "informed-rrt-star", "any-angle"} and {"gnat", "sqrt-approx", "linear"}. The same table as the
 // parsers and the names above.
 std::vector<std::string> planner_type_names();
 std::vector<std::string> nearest_neighbors_names();
@@ -74,7 +76,8 @@ const char* status_name(PlannerStatus status);
 const char* stop_reason_name(StopReason reason);
 
 // Which option means what to which planner: "rrt-connect" uses no goal_bias, goal_radius or gamma (its
-// goal tree is rooted at the goal point itself, and it has no neighbourhood).
+// goal tree is rooted at the goal point itself, and it has no neighbourhood); "any-angle" uses only
+// robot_radius, shortcut and, for the shortcut's draws, seed (its exact search has no samples or budgets).
 struct PlannerOptions {
     PlannerType planner = PlannerType::Rrt;
     NearestNeighborsType nearest = NearestNeighborsType::Gnat;
@@ -91,8 +94,8 @@ struct PlannerOptions {
 };
 
 // keep_running's usual choice: true for RRT* and Informed RRT*, which improve their path while they
-// run; false for RRT and RRT-Connect, whose first solution is their answer. For front ends that let the
-// user leave keep_running unset.
+// run; false for RRT and RRT-Connect, whose first solution is their answer (and for "any-angle", which
+// has no samples). For front ends that let the user leave keep_running unset.
 bool default_keep_running(PlannerType type);
 
 // Throws std::invalid_argument for anything outside the ranges above, e.g. "RrtPlanner: step must be
@@ -122,7 +125,7 @@ struct PlannerResult {
     std::string message;                  // why the start or goal is invalid; empty otherwise
     Points2 path;                         // (K, 2) from the start point to exactly the goal point; empty unless solved
     double path_length = std::numeric_limits<double>::quiet_NaN();  // sum of the path's segment lengths; NaN unless solved
-    // The tree grown from the start (RRT-Connect's start tree).
+    // The tree grown from the start (RRT-Connect's start tree; empty for "any-angle").
     Points2 nodes;                        // (N, 2) the tree's vertices; row 0 is the start
     std::vector<long long> parents;       // (N,) index of each vertex's parent, -1 for the root
     std::vector<double> costs;            // (N,) length of the tree path from the start to each vertex
@@ -168,7 +171,8 @@ public:
     // continues to the goal point. RRT-Connect: a solution is a connection of its two trees. The best
     // solution (shortest path) is returned, then shortcut when options.shortcut is set. Never throws
     // for a bad start or goal (status InvalidStart / InvalidGoal), and the planning never runs past its
-    // budgets (the shortcut runs after them, its time in shortcut_time_s).
+    // budgets ("any-angle" has none: its search runs to its end; the shortcut runs after the budgets,
+    // its time in shortcut_time_s).
     PlannerResult plan(const Vector2& start, const Vector2& goal) const;
 
 private:

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Literal, get_args
 
-PlannerName = Literal["rrt", "rrt-star", "rrt-connect", "informed-rrt-star"]
+PlannerName = Literal["rrt", "rrt-star", "rrt-connect", "informed-rrt-star", "any-angle"]
 NearestNeighborsName = Literal["gnat", "sqrt-approx", "linear"]
 InsertModeName = Literal["per-scan", "per-beam"]
 PlanOn = Literal["world", "map"]
@@ -22,4 +22,4 @@ PLAN_ON: tuple[str, ...] = get_args(PlanOn)
 UNKNOWN_POLICIES: tuple[str, ...] = get_args(UnknownPolicy)
 
 PLANNER_TITLES = {"rrt": "RRT", "rrt-star": "RRT*", "rrt-connect": "RRT-Connect",
-                  "informed-rrt-star": "Informed RRT*"}
+                  "informed-rrt-star": "Informed RRT*", "any-angle": "any-angle optimum"}
