@@ -306,16 +306,16 @@ def test_rrt_planner_can_be_subclassed_from_python(world):
     np.testing.assert_array_equal(r.nodes, same.plan(START, GOAL).nodes)
 
 
-def test_the_result_reports_the_goal_tree_and_the_shortcut(world):
+def test_the_result_reports_the_goal_tree_the_shortcut_and_the_set_up(world):
     p = _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-connect", "shortcut": True})
-    assert p.shortcut
+    assert p.shortcut and p.setup_s > 0
     r = p.plan(START, GOAL)
     assert r.goal_nodes.dtype == np.float64 and r.goal_nodes.shape == (len(r.goal_parents), 2)
     assert r.goal_parents.dtype == np.int64 and r.goal_costs.dtype == np.float64
     assert r.path_before_shortcut.dtype == np.float64 and r.path_before_shortcut.shape[1] == 2
-    assert r.path_length <= r.length_before_shortcut and r.shortcut_time_s > 0
+    assert r.path_length <= r.length_before_shortcut and r.shortcut_time_s > 0 and r.setup_s == p.setup_s
     for name in ("goal_nodes", "goal_parents", "goal_costs", "path_before_shortcut", "length_before_shortcut",
-                 "shortcut_time_s"):
+                 "shortcut_time_s", "setup_s"):
         with pytest.raises(AttributeError):
             setattr(r, name, 0)
     exact = _core.RrtPlanner(world, **{**OPTIONS, "planner": "any-angle"}).plan(START, GOAL)

@@ -1,7 +1,9 @@
-"""Every planner name through the Python API (RRT-Connect, Informed RRT*, the exact optimum) and the
-shortcut; every path checked by the independent geometry of the tests."""
+"""Every planner name through the Python API (RRT-Connect, Informed RRT*, the exact optimum), the shortcut
+and the set-up; every path checked by the independent geometry of the tests."""
 
+import gc
 import math
+import weakref
 
 import numpy as np
 import pytest
@@ -176,6 +178,33 @@ def test_rrt_and_rrt_star_keep_their_canonical_results(world):
     assert (rrt.tree_size, rrt.iterations, len(rrt.path)) == (306, 340, 39)
     star = gridnav.plan(world, START, GOAL, planner="rrt-star", seed=7, max_iterations=2000, **FAST)
     assert star.path_length == pytest.approx(744.55608532839335, rel=1e-13) and star.tree_size == 1906
+
+
+def test_the_set_up_is_reported_and_one_planner_answers_many_queries(world):
+    p = gridnav.RrtPlanner(world, planner="rrt-connect", seed=4)
+    assert p.setup_s > 0
+    for goal in (GOAL, (900.0, 100.0), (400.0, 700.0)):
+        r = p.plan(START, goal)
+        check_path(r, world.cells, goal=goal)
+        assert r.setup_s == p.setup_s
+    assert gridnav.RrtPlanner(world, robot_radius=3.0).setup_s > 0
+
+
+def test_the_planner_keeps_the_grid_it_reads_alive():
+    grid = gridnav.OccupancyGrid(gridnav.GridGeometry(200, 200, 1.0, (0.0, 0.0)))
+    grid.add_rectangle(80, 20, 120, 180)
+    alive = weakref.ref(grid)
+    p = gridnav.RrtPlanner(grid, planner="rrt-connect", seed=1)
+    cells = grid.cells.copy()
+    del grid
+    gc.collect()
+    assert alive() is not None  # the planner holds it
+    r = p.plan((10.5, 100.5), (190.5, 100.5))
+    assert r.solved and path_is_collision_free(r.path, cells, (0.0, 0.0), 1.0)
+    np.testing.assert_array_equal(p.planning_grid.cells, cells)
+    del p
+    gc.collect()
+    assert alive() is None
 
 
 def test_a_scenario_plans_with_every_planner_and_the_shortcut(canonical):

@@ -39,6 +39,8 @@ constexpr const char* kOptionsDoc =
     "'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);\n"
     "'any-angle' is the exact optimum: it uses robot_radius, shortcut and (for the shortcut) seed, and no\n"
     "budget.\n"
+    "With robot_radius 0 the planner reads the grid passed in (it keeps it alive): do not change that grid\n"
+    "while the planner is in use.\n"
     "Raises ValueError naming the option for a bad value, TypeError for a missing option.";
 
 std::uint64_t parse_seed(py::handle h) {
@@ -180,7 +182,9 @@ void bind_planning(py::module_& m) {
                       "The length of path_before_shortcut; nan unless solved.")
         .def_readonly("shortcut_time_s", &PlannerResult::shortcut_time_s,
                       "Seconds the shortcut took (0 when off); included in elapsed_s.")
-
+        .def_readonly("setup_s", &PlannerResult::setup_s,
+                      "Seconds the planner's construction took (inflation, free cells); not in elapsed_s. The\n"
+                      "time to a first solution including the set-up is setup_s + time_to_first_solution_s.")
         .def_readonly("iterations", &PlannerResult::iterations, "Samples drawn.")
         .def_readonly("first_solution_iteration", &PlannerResult::first_solution_iteration,
                       "Samples drawn when the first solution appeared; -1 without one.")
@@ -214,6 +218,7 @@ void bind_planning(py::module_& m) {
                                "The sampling planners (RRT, RRT*, RRT-Connect, Informed RRT*) and the exact\n"
                                "any-angle optimum for a point robot on an OccupancyGrid, with straight edges checked\n"
                                "by the exact traversal and OMPL's nearest-neighbour structures.");
+    // keep_alive: without a robot radius the planner reads the caller's grid, not a copy.
     rrt.def(py::init([](const OccupancyGrid& grid, const std::string& planner, const std::string& nearest,
                          double step, double goal_bias, double goal_radius, long long max_iterations,
                          double time_limit, std::optional<bool> keep_running, std::optional<double> gamma,
@@ -223,7 +228,8 @@ void bind_planning(py::module_& m) {
                  py::gil_scoped_release release;  // inflation and the free cells
                  return RrtPlanner(grid, o);
              }),
-             py::arg("grid"), py::kw_only(), py::arg("planner"), py::arg("nearest"), py::arg("step"), py::arg("goal_bias"), py::arg("goal_radius"), py::arg("max_iterations"),
+             py::keep_alive<1, 2>(), py::arg("grid"), py::kw_only(), py::arg("planner"), py::arg("nearest"),
+             py::arg("step"), py::arg("goal_bias"), py::arg("goal_radius"), py::arg("max_iterations"),
              py::arg("time_limit"), py::arg("keep_running").none(true), py::arg("gamma").none(true),
              py::arg("robot_radius"), py::arg("seed"), py::arg("shortcut"), kOptionsDoc)
         .def("plan", [](const RrtPlanner& p, py::handle start, py::handle goal) { return checked_plan(p, start, goal, "RrtPlanner.plan"); },
@@ -232,6 +238,8 @@ void bind_planning(py::module_& m) {
              "is non-finite, outside the map or on an occupied (or inflated) cell.")
         .def_property_readonly("planning_grid", [](const RrtPlanner& p) { return p.planning_grid(); },
                                "A copy of the grid planned on: the input, with inflated obstacles.")
+        .def_property_readonly("setup_s", &RrtPlanner::setup_s,
+                               "Seconds the construction took: the inflation (robot_radius > 0), the free cells.")
         .def_property_readonly("free_area", &RrtPlanner::free_area, "Area of the free cells (world units^2).")
         .def_property_readonly("gamma", &RrtPlanner::gamma, "The RRT* radius constant.")
         .def("near_radius", &RrtPlanner::near_radius, py::arg("n"),

@@ -9,9 +9,30 @@ namespace gridnav {
 FreeCellSampler::FreeCellSampler(const OccupancyGrid& grid) : grid_(&grid) {
     const std::uint8_t* cells = grid.data().data();
     const long long n = grid.geometry().cell_count();
-    for (long long i = 0; i < n; ++i) {
-        if (!cells[i]) free_cells_.push_back(i);
+    free_before_.reserve(static_cast<std::size_t>(n / kBlock + 2));
+    free_before_.push_back(0);
+    long long free = 0;
+    for (long long b = 0; b < n; b += kBlock) {
+        const long long end = std::min(b + kBlock, n);
+        int occupied = 0;
+        for (long long i = b; i < end; ++i) occupied += cells[i] != 0;  // branch-free, vectorised
+        free += (end - b) - occupied;
+        free_before_.push_back(free);
     }
+}
+
+long long FreeCellSampler::free_cell(long long k) const {
+    // The last block whose count before it is <= k, then the (k - that count)-th free cell in it.
+    const auto after = std::upper_bound(free_before_.begin(), free_before_.end(), k);
+    const long long block = static_cast<long long>(after - free_before_.begin()) - 1;
+    long long rest = k - free_before_[static_cast<std::size_t>(block)];
+    const std::uint8_t* cells = grid_->data().data();
+    const long long end = std::min((block + 1) * kBlock, grid_->geometry().cell_count());
+    long long i = block * kBlock;
+    for (; i < end - 1; ++i) {
+        if (!cells[i] && rest-- == 0) break;
+    }
+    return i;  // the last cell of the block if the grid changed under the sampler: sample() checks it
 }
 
 bool FreeCellSampler::sample(std::mt19937_64& rng, Vector2& out, int max_draws) const {

@@ -185,22 +185,27 @@ double default_rrt_star_gamma(double free_area) {
 
 namespace {
 
-// The planner's copy of the grid, obstacles inflated by robot_radius. Validates first.
-std::shared_ptr<const OccupancyGrid> planning_copy(const OccupancyGrid& grid, const PlannerOptions& options) {
+// The planner's own grid: the inflated copy when robot_radius > 0 (on the heap, so that the planner's
+// grid pointer stays valid when the planner is moved or copied), none otherwise. Validates first.
+std::shared_ptr<const OccupancyGrid> inflated_copy(const OccupancyGrid& grid, const PlannerOptions& options) {
     validate(options);
-    return std::make_shared<const OccupancyGrid>(options.robot_radius > 0.0 ? inflate_obstacles(grid, options.robot_radius)
-                                                                            : grid);
+    if (options.robot_radius == 0.0) return nullptr;
+    return std::make_shared<const OccupancyGrid>(inflate_obstacles(grid, options.robot_radius));
 }
 
 }  // namespace
 
-RrtPlanner::RrtPlanner(const OccupancyGrid& grid, const PlannerOptions& options)
-    : grid_(planning_copy(grid, options)), options_(options), free_cells_(*grid_) {
+RrtPlanner::RrtPlanner(const OccupancyGrid& grid, const PlannerOptions& options, Clock::time_point started)
+    : inflated_(inflated_copy(grid, options)),
+      grid_(inflated_ ? inflated_.get() : &grid),
+      options_(options),
+      free_cells_(*grid_) {
     if (options_.gamma.has_value()) {
         gamma_ = *options_.gamma;
     } else {
         gamma_ = free_cells_.free_count() == 0 ? 0.0 : default_rrt_star_gamma(free_area());
     }
+    setup_s_ = std::chrono::duration<double>(Clock::now() - started).count();
 }
 
 double RrtPlanner::free_area() const {
@@ -447,6 +452,7 @@ PlannerResult RrtPlanner::plan(const Vector2& start, const Vector2& goal) const 
     const PlanningQuery q{*grid_, free_cells_, options_, start, goal, Clock::now()};
     const PlannerOptions& o = options_;
     PlannerResult r;
+    r.setup_s = setup_s_;
     r.path.resize(0, 2);
     r.nodes.resize(0, 2);
     r.goal_nodes.resize(0, 2);

@@ -425,6 +425,12 @@ class PlannerResult:
         Sum of the path's segment lengths (world units); nan unless solved.
         """
     @property
+    def setup_s(self) -> float:
+        """
+        Seconds the planner's construction took (inflation, free cells); not in elapsed_s. The
+        time to a first solution including the set-up is setup_s + time_to_first_solution_s.
+        """
+    @property
     def shortcut_time_s(self) -> float:
         """
         Seconds the shortcut took (0 when off); included in elapsed_s.
@@ -479,6 +485,8 @@ class RrtPlanner:
         'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);
         'any-angle' is the exact optimum: it uses robot_radius, shortcut and (for the shortcut) seed, and no
         budget.
+        With robot_radius 0 the planner reads the grid passed in (it keeps it alive): do not change that grid
+        while the planner is in use.
         Raises ValueError naming the option for a bad value, TypeError for a missing option.
         """
     def near_radius(self, n: typing.SupportsInt | typing.SupportsIndex) -> float:
@@ -544,6 +552,11 @@ class RrtPlanner:
     def seed(self) -> int:
         """
         The generator's seed.
+        """
+    @property
+    def setup_s(self) -> float:
+        """
+        Seconds the construction took: the inflation (robot_radius > 0), the free cells.
         """
     @property
     def shortcut(self) -> bool:

@@ -110,14 +110,16 @@ TEST_CASE("every sampling planner that keeps running uses its whole iteration bu
     }
 }
 
-TEST_CASE("every planner answers many queries from one object") {
+TEST_CASE("every planner answers many queries from one object, and reports its set-up apart") {
     const OccupancyGrid world = test::canonical_world();
     for (PlannerType type : kAll) {
         CAPTURE(planner_type_name(type));
         const RrtPlanner planner(world, test::options(type, 9, 2000));
+        CHECK(planner.setup_s() > 0.0);
         for (const Vector2& goal : {kGoal, Vector2(900, 100), Vector2(400, 700)}) {
             const PlannerResult r = planner.plan(kStart, goal);
             test::check_solution(world, r, kStart, goal);
+            CHECK(r.setup_s == planner.setup_s());
             CHECK(r.time_to_first_solution_s <= r.elapsed_s);
         }
     }

@@ -270,7 +270,8 @@ TEST_CASE("a goal within the goal radius of the start is solved before the first
 }
 
 TEST_CASE("the RRT* radius: Karaman & Frazzoli's gamma, capped by the step") {
-    const RrtPlanner p(test::canonical_world(), options(PlannerType::RrtStar, 1));
+    const OccupancyGrid world = test::canonical_world();  // the planner keeps a reference to it
+    const RrtPlanner p(world, options(PlannerType::RrtStar, 1));
     const double free_area = 1000.0 * 1000.0 - 251.0 * 251.0;
     CHECK(p.free_area() == free_area);
     CHECK(p.gamma() == doctest::Approx(1.1 * std::sqrt(6.0 * free_area / 3.14159265358979323846)).epsilon(1e-15));

@@ -22,6 +22,7 @@
 // standard library's distributions (portable_random.hpp); ties between equally near vertices go to the
 // oldest one. So a seed gives the same tree and path bit for bit with any standard library, as long as
 // the iteration budget (not the clock) ends the run.
+#include <chrono>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -118,7 +119,8 @@ struct Improvement {
     double length = 0.0;
 };
 
-// Times are seconds from the start of plan().
+// Times are seconds from the start of plan() unless said otherwise; setup_s adds the planner's
+// construction, so the time to a first solution including the set-up is setup_s + time_to_first_solution_s.
 struct PlannerResult {
     PlannerStatus status = PlannerStatus::NoPath;
     StopReason stop_reason = StopReason::InvalidInput;
@@ -144,18 +146,26 @@ struct PlannerResult {
     Points2 path_before_shortcut;
     double length_before_shortcut = std::numeric_limits<double>::quiet_NaN();
     double shortcut_time_s = 0.0;         // seconds the shortcut took (0 when off)
+    double setup_s = 0.0;                 // seconds the planner's construction took (RrtPlanner::setup_s)
 };
 
 // Every planner by name (options.planner). One planner answers any number of queries (plan()).
 class RrtPlanner {
 public:
-    // Keeps a copy of `grid` with the obstacles inflated by options.robot_radius, and its free cells
-    // (FreeCellSampler). Throws std::invalid_argument for bad options (see validate).
-    RrtPlanner(const OccupancyGrid& grid, const PlannerOptions& options);
+    // With robot_radius 0 the planner keeps a reference to `grid`, not a copy: `grid` must outlive the
+    // planner and not change while it is in use. With robot_radius > 0 it keeps its own inflated copy.
+    // Reads the free cells once (FreeCellSampler). Throws std::invalid_argument for bad options (see
+    // validate).
+    RrtPlanner(const OccupancyGrid& grid, const PlannerOptions& options)
+        : RrtPlanner(grid, options, std::chrono::steady_clock::now()) {}
+    // A temporary grid would not outlive the planner.
+    RrtPlanner(OccupancyGrid&& grid, const PlannerOptions& options) = delete;
 
     const PlannerOptions& options() const { return options_; }
-    // The grid the planner plans on: the input with inflated obstacles.
+    // The grid the planner plans on: the input, or its inflated copy.
     const OccupancyGrid& planning_grid() const { return *grid_; }
+    // Seconds the construction took: the inflation (robot_radius > 0), the free cells, gamma.
+    double setup_s() const { return setup_s_; }
     // Area of the free cells of planning_grid(), world units^2 (the measure of X_free).
     double free_area() const;
     // The RRT* constant plan() uses: options.gamma when set, else default_rrt_star_gamma(free_area())
@@ -176,10 +186,15 @@ public:
     PlannerResult plan(const Vector2& start, const Vector2& goal) const;
 
 private:
-    std::shared_ptr<const OccupancyGrid> grid_;  // on the heap: free_cells_ refers to it when the planner moves
+    // `started`: when construction began, for setup_s.
+    RrtPlanner(const OccupancyGrid& grid, const PlannerOptions& options, std::chrono::steady_clock::time_point started);
+
+    std::shared_ptr<const OccupancyGrid> inflated_;  // the planner's own grid when robot_radius > 0
+    const OccupancyGrid* grid_;                      // the grid planned on: the caller's or *inflated_
     PlannerOptions options_;
     FreeCellSampler free_cells_;
     double gamma_ = 0.0;
+    double setup_s_ = 0.0;
 };
 
 // RrtPlanner(grid, options).plan(start, goal).
