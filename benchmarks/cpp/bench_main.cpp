@@ -5,9 +5,11 @@
 //   gridnav_bench mapping --variant NAME [WORKLOAD] [--count]
 //   gridnav_bench dump-scans --out DIR [WORKLOAD]
 //   gridnav_bench scaling --axis beams|range|map --values V1,V2,... [WORKLOAD] [--repetitions K]
+//   gridnav_bench real-scans --file FILE --variant NAME [--resolution M] [--max-range M] [--scans N] [--repeat K]
 //
 // WORKLOAD: [--range R] [--scans N] [--beams B] [--map M] [--seed S] [--empty]; --empty is a world
-// without obstacles (every beam a miss of the full range).
+// without obstacles (every beam a miss of the full range). real-scans inserts a real log's scans,
+// written as endpoints by tests/make_real_scan_fixture.py --all (benchmarks/real_log_section.py).
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -20,6 +22,7 @@
 #include "mapping_variants.hpp"
 #include "mapping_workload.hpp"
 #include "measurement.hpp"
+#include "real_scans.hpp"
 #include "scaling_sweep.hpp"
 
 using namespace gridnav;
@@ -46,6 +49,12 @@ struct ScalingOptions {
     std::string axis;
     std::vector<double> values;
     int repetitions = 3;
+};
+
+struct RealScansOptions {
+    std::string file;
+    std::string variant;
+    RealRunSpec spec;
 };
 
 // The options that describe a workload; their defaults are `spec`'s values when this is called.
@@ -134,6 +143,28 @@ int scaling(const ScalingOptions& o) {
     return 0;
 }
 
+int real_scans(const RealScansOptions& o) {
+    const RealVariant v = parse_real_variant(o.variant);
+    const test::RealScans scans = test::read_real_scans(o.file);
+    const RealRunResult r = run_real_scans(v, scans, o.spec);
+    print_json_line(JsonLine{
+        {"variant", real_variant_name(v)},
+        {"resolution", o.spec.resolution},
+        {"max_range", o.spec.max_range},
+        {"scans", r.scans},
+        {"rays", r.rays},
+        {"hits", r.hits},
+        {"repeat", o.spec.repeat},
+        {"seconds", r.seconds},
+        {"cell_updates", r.cell_updates},
+        {"cells", r.cells},
+        {"map_bytes", r.map_bytes},
+        {"scratch_bytes", r.scratch_bytes},
+        {"peak_rss_bytes", peak_rss_bytes()},
+    });
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -172,10 +203,27 @@ int main(int argc, char** argv) {
     scaling_command->add_option("--repetitions", scaling_options.repetitions, "interleaved repetitions (medians)")
         ->check(bench_cli::kPositive);
 
+    RealScansOptions real_options;
+    CLI::App* real_command = app.add_subcommand("real-scans", "insert a real log's scans (endpoints) in one way, timed");
+    real_command->add_option("--file", real_options.file, "the scans, from tests/make_real_scan_fixture.py")
+        ->required()
+        ->check(CLI::ExistingFile);
+    real_command->add_option("--variant", real_options.variant, "setup, per_scan, per_beam, octomap_cloud or octomap_ray")
+        ->required()
+        ->check(bench_cli::accepted_by(parse_real_variant, "VARIANT"));
+    real_command->add_option("--resolution", real_options.spec.resolution, "metres per cell")->check(bench_cli::kPositive);
+    real_command->add_option("--max-range", real_options.spec.max_range, "metres; longer beams are misses")
+        ->check(bench_cli::kPositive);
+    real_command->add_option("--scans", real_options.spec.scans, "the first N scans of the file (0: all)")
+        ->check(bench_cli::kNonNegative);
+    real_command->add_option("--repeat", real_options.spec.repeat, "runs on fresh maps in this process (median)")
+        ->check(bench_cli::kPositive);
+
     return bench_cli::parse_and_run(app, argc, argv, [&] {
         if (mapping_command->parsed()) return mapping(mapping_options);
         if (dump_command->parsed()) return dump_scans(dump_options);
         if (scaling_command->parsed()) return scaling(scaling_options);
+        if (real_command->parsed()) return real_scans(real_options);
         if (machine_command->parsed()) return machine();
         throw std::logic_error("no command");  // require_subcommand(1) rules this out
     });
