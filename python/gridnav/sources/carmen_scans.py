@@ -17,6 +17,7 @@ import os
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 
@@ -66,7 +67,21 @@ def survey_carmen_log(path: str | os.PathLike[str], skip_bad_lines: bool = False
                      tuple(counts), report)
 
 
-def log_grid_geometry(survey: LogSurvey, resolution: float, max_range: float, margin: float) -> _core.GridGeometry:
+class SurveyedPoses(Protocol):
+    """What sizing a grid needs of a first pass over a log: a LogSurvey, or a ROS bag's BagSurvey."""
+
+    @property
+    def source(self) -> Path: ...
+
+    @property
+    def pose_min(self) -> tuple[float, float]: ...
+
+    @property
+    def pose_max(self) -> tuple[float, float]: ...
+
+
+def log_grid_geometry(survey: SurveyedPoses, resolution: float, max_range: float,
+                      margin: float) -> _core.GridGeometry:
     """The grid every beam of the log can touch: the poses' bounding box widened by ``max_range``
     (no beam updates a cell farther than that from its origin) and ``margin``, at ``resolution``
     (metres per cell). The origin is the lower-left corner; y grows upward.
@@ -130,5 +145,5 @@ def _batch(first: int, scans: list[LaserScan], max_range: float, no_return: floa
     return ScanBatch(first, poses[:, :2].copy(), angles_deg, ranges, poses)
 
 
-__all__ = ["LogSurvey", "MAX_GRID_BYTES", "carmen_scans", "log_grid_geometry", "miss_as_infinity",
+__all__ = ["LogSurvey", "MAX_GRID_BYTES", "SurveyedPoses", "carmen_scans", "log_grid_geometry", "miss_as_infinity",
            "survey_carmen_log"]
