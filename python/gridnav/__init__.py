@@ -41,10 +41,12 @@ from gridnav.config import (
     load_scenario,
     parse_scenario,
 )
+from gridnav.config.bag import BagMappingConfig
 from gridnav.io.carmen import read_carmen_log
 from gridnav.io.loaded_map import LoadedMap
 from gridnav.io.ros_map import read_ros_map, write_ros_map
 from gridnav.io.saved_map import load_map, save_map
+from gridnav.pipelines.bag_mapping import BagMap, map_ros_bag
 from gridnav.pipelines.carmen_mapping import CarmenMap, map_carmen_log
 from gridnav.pipelines.mapping import MappingRun, map_scans, run_mapping
 from gridnav.pipelines.planning import PlanningRun, RrtPlanner, plan, planning_grid, run_planning, shortest_path
@@ -56,6 +58,8 @@ from gridnav.sources.world import build_world, check_scenario
 __version__ = "0.1.0"
 
 __all__ = [
+    "BagMap",
+    "BagMappingConfig",
     "BeamFan",
     "CarmenMap",
     "CarmenMappingConfig",
@@ -95,6 +99,7 @@ __all__ = [
     "load_scenario",
     "log_odds_to_probability",
     "map_carmen_log",
+    "map_ros_bag",
     "map_scans",
     "parse_scenario",
     "plan",

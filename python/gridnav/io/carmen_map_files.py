@@ -1,4 +1,5 @@
-"""The files a mapped CARMEN log is written to: a picture, the grid for gridnav, the map for ROS.
+"""The files a mapped CARMEN log (or ROS bag) is written to: a picture, the grid for gridnav, the map
+for ROS.
 
 ``map.png``            the occupancy probabilities in metres, y up, with a colour bar and a scale bar;
 ``map.npz``            the grid, reloadable bit for bit (``gridnav.io.saved_map``, frame "metric");
@@ -11,7 +12,11 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
+from typing import Protocol
 
+import numpy as np
+
+from gridnav import _core
 from gridnav.io.mapping_files import save_figure
 from gridnav.io.ros_map import write_ros_map
 from gridnav.io.saved_map import save_map
@@ -26,10 +31,33 @@ def carmen_map_title(run: CarmenMap) -> str:
             f"({c.mode})")
 
 
+class MappedGrid(Protocol):
+    """What the files need of a mapped log (a CarmenMap, a BagMap): the grid in metres, y up, the
+    model it was mapped with, and the laser's poses (S, 3) x, y, theta for the picture."""
+
+    @property
+    def grid(self) -> _core.LogOddsGrid: ...
+
+    @property
+    def model(self) -> _core.SensorModel: ...
+
+    @property
+    def poses(self) -> np.ndarray: ...
+
+    @property
+    def geometry(self) -> _core.GridGeometry: ...
+
+
 def write_carmen_map_files(run: CarmenMap, out_dir: Path,
                            progress: Callable[[str], None] | None = None) -> list[Path]:
-    """Write map.png, map.npz, map.yaml and map.pgm into ``out_dir`` (created if needed); returns
-    their paths. ``progress(message)`` is called after each file."""
+    """Write a mapped CARMEN log's files (see write_map_files), titled with carmen_map_title."""
+    return write_map_files(run, out_dir, carmen_map_title(run), progress)
+
+
+def write_map_files(run: MappedGrid, out_dir: Path, title: str,
+                    progress: Callable[[str], None] | None = None) -> list[Path]:
+    """Write map.png (titled ``title``), map.npz, map.yaml and map.pgm into ``out_dir`` (created if
+    needed); returns their paths. ``progress(message)`` is called after each file."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
@@ -40,7 +68,7 @@ def write_carmen_map_files(run: CarmenMap, out_dir: Path,
             progress("wrote " + " + ".join(p.name for p in paths))
 
     path = out_dir / "map.png"
-    save_figure(probability_map_figure(run.grid.log_odds, run.geometry, carmen_map_title(run), run.poses), path)
+    save_figure(probability_map_figure(run.grid.log_odds, run.geometry, title, run.poses), path)
     wrote(path)
     wrote(save_map(out_dir / "map.npz", run.grid, run.model, "metric"))
     yaml_path = out_dir / "map.yaml"
@@ -49,4 +77,4 @@ def write_carmen_map_files(run: CarmenMap, out_dir: Path,
     return written
 
 
-__all__ = ["carmen_map_title", "write_carmen_map_files"]
+__all__ = ["MappedGrid", "carmen_map_title", "write_carmen_map_files", "write_map_files"]
