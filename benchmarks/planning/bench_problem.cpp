@@ -31,4 +31,14 @@ BenchProblem movingai_problem(const std::string& map_path, const std::string& sc
     return BenchProblem{name, grid, q.start, q.goal, step, goal_radius, q.octile_length};
 }
 
+BenchProblem map_query_problem(const std::string& map_path, const Vector2& start, const Vector2& goal, double step,
+                               double goal_radius) {
+    OccupancyGrid grid = read_movingai_map(map_path);
+    if (!grid.is_free_point(start.x(), start.y()) || !grid.is_free_point(goal.x(), goal.y())) {
+        throw std::runtime_error(map_path + ": the start or the goal is on a blocked cell");
+    }
+    const std::string name = std::filesystem::path(map_path).stem().string();
+    return BenchProblem{name, grid, start, goal, step, goal_radius, std::numeric_limits<double>::quiet_NaN()};
+}
+
 }  // namespace gridnav::plan_bench

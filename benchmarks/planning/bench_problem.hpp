@@ -26,4 +26,9 @@ BenchProblem canonical_problem();
 BenchProblem movingai_problem(const std::string& map_path, const std::string& scen_path, int index, double step,
                               double goal_radius);
 
+// A query of one's own on a MovingAI-format map (a real map exported to that format, in its cells):
+// no .scen, so no octile length (NaN). Throws std::runtime_error for a start or goal on a blocked cell.
+BenchProblem map_query_problem(const std::string& map_path, const Vector2& start, const Vector2& goal, double step,
+                               double goal_radius);
+
 }  // namespace gridnav::plan_bench

@@ -2,15 +2,19 @@
 // it). Each command prints one JSON object per line; `gridnav_plan_bench COMMAND --help` lists its
 // options and their defaults.
 //
-//   gridnav_plan_bench compare  PROBLEM --planners P1,P2,... [--seeds N] [--first-limit S] [--budget S]
-//   gridnav_plan_bench optimum  PROBLEM
+//   gridnav_plan_bench compare  PROBLEM --planners P1[@V1],P2[@V2],... [--seeds N] [--first-limit S] [--budget S]
+//   gridnav_plan_bench optimum  PROBLEM [--repeat N]
 //   gridnav_plan_bench nearest  --sizes N1,N2,... [--queries Q] [--linear-queries Q] [--seed S]
 //   gridnav_plan_bench scaling  --iterations N1,N2,... [--seeds N]
 //
 // PROBLEM is `--problem canonical`, or `--map FILE.map --scen FILE.scen --query K [--step S]
-// [--goal-radius R]` for a MovingAI query (defaults: step 10, goal radius 2 cells). compare runs every
-// planner once per seed, the planners interleaved (their order rotating with the seed), so that
-// machine noise hits all of them alike.
+// [--goal-radius R]` for a MovingAI query (defaults: step 10, goal radius 2 cells), or `--map FILE.map
+// --start X,Y --goal X,Y` for a query of one's own on a MovingAI-format map (a real map exported to
+// that format). compare runs every planner once per seed, the planners interleaved (their order
+// rotating with the seed), so that machine noise hits all of them alike; P@V runs planner P at
+// setting V (planner_runs.hpp: a steer distance, or the BIT* family's samples per batch), so that one
+// process sweeps a planner's setting beside the others.
+#include <chrono>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -45,15 +49,22 @@ struct ProblemOptions {
     std::string map_path;
     std::string scen_path;
     int query = 0;
+    std::vector<double> start;  // a query of one's own instead of --scen and --query
+    std::vector<double> goal;
     double step = 10.0;
     double goal_radius = 2.0;
 };
 
 struct CompareOptions {
     ProblemOptions problem;
-    std::vector<std::string> planners;
+    std::vector<std::string> planners;  // PLANNER or PLANNER@VALUE
     int seeds = 30;
     RunLimits limits;
+};
+
+struct OptimumOptions {
+    ProblemOptions problem;
+    int repeat = 1;  // calls timed, for the time of the exact search
 };
 
 struct NearestOptions {
@@ -80,7 +91,20 @@ void add_problem_options(CLI::App& command, ProblemOptions& p) {
     CLI::Option* query = command.add_option("--query", p.query, "the query: line K of the .scen file's queries")
                              ->check(bench_cli::kNonNegative)
                              ->needs(map);
-    map->needs(scen)->needs(query);
+    scen->needs(query);
+    query->needs(scen);
+    CLI::Option* start = command.add_option("--start", p.start, "X,Y: the start, in the map's cells")
+                             ->delimiter(',')
+                             ->expected(2)
+                             ->needs(map)
+                             ->excludes(scen);
+    CLI::Option* goal = command.add_option("--goal", p.goal, "X,Y: the goal, in the map's cells")
+                            ->delimiter(',')
+                            ->expected(2)
+                            ->needs(map)
+                            ->excludes(scen);
+    start->needs(goal);
+    goal->needs(start);
     command.add_option("--step", p.step, "steer distance of every planner, cells")
         ->check(bench_cli::kPositive)
         ->needs(map);
@@ -91,6 +115,11 @@ void add_problem_options(CLI::App& command, ProblemOptions& p) {
 
 BenchProblem problem_from(const ProblemOptions& o) {
     if (!o.canonical.empty()) return canonical_problem();
+    if (!o.start.empty()) {
+        return map_query_problem(o.map_path, Vector2(o.start[0], o.start[1]), Vector2(o.goal[0], o.goal[1]), o.step,
+                                 o.goal_radius);
+    }
+    if (o.scen_path.empty()) throw std::invalid_argument("--map needs --scen and --query, or --start and --goal");
     return movingai_problem(o.map_path, o.scen_path, o.query, o.step, o.goal_radius);
 }
 
@@ -115,18 +144,20 @@ void print_problem(const BenchProblem& p) {
 
 int compare(const CompareOptions& o) {
     const BenchProblem p = problem_from(o.problem);
-    std::vector<BenchPlanner> planners;
-    for (const std::string& name : o.planners) planners.push_back(bench_planner_from_name(name));
+    std::vector<PlannerConfig> planners;
+    for (const std::string& text : o.planners) planners.push_back(planner_config_from_text(text));
     print_problem(p);
     const PlannerRunner runner(p);
     for (int seed = 1; seed <= o.seeds; ++seed) {
         for (std::size_t k = 0; k < planners.size(); ++k) {
-            const BenchPlanner planner = planners[(k + static_cast<std::size_t>(seed)) % planners.size()];
+            const PlannerConfig& planner = planners[(k + static_cast<std::size_t>(seed)) % planners.size()];
             const PlannerRun r = runner.run(planner, static_cast<std::uint64_t>(seed), o.limits);
             print_json_line(JsonLine{
                 {"kind", "run"},
                 {"problem", p.name},
-                {"planner", bench_planner_name(planner)},
+                {"planner", bench_planner_name(planner.planner)},
+                {"config", planner.spelling},
+                {"setting", r.setting},
                 {"seed", seed},
                 {"solved", r.solved},
                 {"path_valid", r.path_valid},
@@ -136,6 +167,7 @@ int compare(const CompareOptions& o) {
                 {"iterations", r.iterations},
                 {"vertices", r.vertices},
                 {"elapsed_s", r.elapsed_s},
+                {"setup_s", r.setup_s},
                 {"improvements", r.improvements},
             });
         }
@@ -143,9 +175,16 @@ int compare(const CompareOptions& o) {
     return 0;
 }
 
-int optimum(const ProblemOptions& o) {
-    const BenchProblem p = problem_from(o);
-    const AnyAngleOptimum a = any_angle_optimum(p.grid, p.start, p.goal);
+int optimum(const OptimumOptions& o) {
+    const BenchProblem p = problem_from(o.problem);
+    // The first call is timed too: the search builds its graph from scratch on every call.
+    std::vector<double> times;
+    AnyAngleOptimum a;
+    for (int i = 0; i < o.repeat; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        a = any_angle_optimum(p.grid, p.start, p.goal);
+        times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
     std::vector<std::pair<double, double>> path;
     for (Eigen::Index i = 0; i < a.path.rows(); ++i) path.emplace_back(a.path(i, 0), a.path(i, 1));
     print_json_line(JsonLine{
@@ -155,6 +194,7 @@ int optimum(const ProblemOptions& o) {
         {"octile_length", p.octile_length},
         {"corners", static_cast<long long>(a.corners)},
         {"segment_checks", a.segment_checks},
+        {"times_s", times},
         {"path", path},
     });
     return 0;
@@ -202,11 +242,13 @@ int main(int argc, char** argv) {
     CompareOptions compare_options;
     CLI::App* compare_command = app.add_subcommand("compare", "every planner once per seed, interleaved");
     add_problem_options(*compare_command, compare_options.problem);
-    compare_command->add_option("--planners", compare_options.planners, "comma-separated: gridnav-rrt, "
-                                "gridnav-rrt-star, ompl-rrt, ompl-rrtconnect, ompl-rrtstar, ompl-informed-rrtstar")
+    compare_command->add_option("--planners", compare_options.planners, "comma-separated PLANNER or PLANNER@VALUE: "
+                                "gridnav-rrt, gridnav-rrt-star, gridnav-rrt-connect, gridnav-informed-rrt-star, "
+                                "ompl-rrt, ompl-rrtconnect, ompl-rrtstar, ompl-informed-rrtstar, ompl-sorrtstar, "
+                                "ompl-bitstar, ompl-abitstar, ompl-aitstar; VALUE a steer distance or samples per batch")
         ->required()
         ->delimiter(',')
-        ->check(bench_cli::accepted_by(bench_planner_from_name, "PLANNER"));
+        ->check(bench_cli::accepted_by(planner_config_from_text, "PLANNER[@VALUE]"));
     compare_command->add_option("--seeds", compare_options.seeds, "seeds 1..N")->check(bench_cli::kPositive);
     compare_command->add_option("--first-limit", compare_options.limits.first_solution_limit_s,
                                 "seconds before a planner that stops at its first solution fails")
@@ -215,9 +257,11 @@ int main(int argc, char** argv) {
                                 "seconds the RRT* family runs")
         ->check(bench_cli::kPositive);
 
-    ProblemOptions optimum_options;
+    OptimumOptions optimum_options;
     CLI::App* optimum_command = app.add_subcommand("optimum", "the problem's any-angle optimum");
-    add_problem_options(*optimum_command, optimum_options);
+    add_problem_options(*optimum_command, optimum_options.problem);
+    optimum_command->add_option("--repeat", optimum_options.repeat, "calls of the exact search, each timed")
+        ->check(bench_cli::kPositive);
 
     NearestOptions nearest_options;
     CLI::App* nearest_command = app.add_subcommand("nearest", "OMPL's nearest-neighbour structures, timed");

@@ -18,20 +18,42 @@ namespace gridnav::plan_bench {
 enum class BenchPlanner {
     GridnavRrt,
     GridnavRrtStar,
+    GridnavRrtConnect,
+    GridnavInformedRrtStar,
     OmplRrt,
     OmplRrtConnect,
     OmplRrtStar,
     OmplInformedRrtStar,
+    OmplSorrtStar,
+    OmplBitStar,
+    OmplAbitStar,
+    OmplAitStar,
 };
 
-// "gridnav-rrt", "gridnav-rrt-star", "ompl-rrt", "ompl-rrtconnect", "ompl-rrtstar",
-// "ompl-informed-rrtstar"; the parser throws std::invalid_argument for anything else.
+// "gridnav-rrt", "gridnav-rrt-star", "gridnav-rrt-connect", "gridnav-informed-rrt-star", "ompl-rrt",
+// "ompl-rrtconnect", "ompl-rrtstar", "ompl-informed-rrtstar", "ompl-sorrtstar", "ompl-bitstar",
+// "ompl-abitstar", "ompl-aitstar"; the parser throws std::invalid_argument for anything else.
 BenchPlanner bench_planner_from_name(const std::string& name);
 const char* bench_planner_name(BenchPlanner planner);
 
-// The RRT* family runs for its whole budget, improving its path; the others stop at the first
-// solution.
+// The RRT* family and the BIT* family run for their whole budget, improving their path; RRT and
+// RRT-Connect stop at the first solution.
 bool is_anytime(BenchPlanner planner);
+
+// BIT*, ABIT* and AIT* have no steer distance: their setting is the samples per batch.
+bool is_batch_planner(BenchPlanner planner);
+
+// One planner at one setting, spelt PLANNER or PLANNER@VALUE (e.g. "ompl-rrtconnect@141.4",
+// "ompl-bitstar@400"). VALUE is the steer distance (OMPL's range) in world units, or the samples per
+// batch of the BIT* family; without it the planner runs at its default: the problem's step for
+// gridnav's planners, OMPL's own default for OMPL's (its range is 0.2 of the space's diagonal, set in
+// setup(); 100 samples per batch). The parser throws std::invalid_argument for anything else.
+struct PlannerConfig {
+    BenchPlanner planner = BenchPlanner::GridnavRrt;
+    double value = std::numeric_limits<double>::quiet_NaN();  // NaN: the default
+    std::string spelling;  // as given, echoed in every run line so that a driver can group by it
+};
+PlannerConfig planner_config_from_text(const std::string& text);
 
 struct RunLimits {
     double first_solution_limit_s = 1.0;  // planners that stop at the first solution fail after this
@@ -50,6 +72,10 @@ struct PlannerRun {
     long long iterations = 0;  // samples drawn (gridnav) or termination checks, one per iteration (OMPL)
     long long vertices = 0;    // in the tree (both trees for RRTConnect)
     double elapsed_s = 0.0;    // the timed call
+    double setup_s = 0.0;      // the untimed set-up before it (RrtPlanner's construction; OMPL's setup())
+    // The setting the planner ran at: its steer distance (for OMPL at its default, the range its
+    // setup() chose) or its samples per batch.
+    double setting = std::numeric_limits<double>::quiet_NaN();
     bool path_valid = false;   // every edge of the returned path free under gridnav's directed exact check
 };
 
@@ -60,11 +86,11 @@ public:
     explicit PlannerRunner(const BenchProblem& problem);
     // gridnav's planners take `seed`; OMPL's draw their seeds from OMPL's process-wide generator (seeded
     // once by the caller), so the same sequence of runs is the same in every process.
-    PlannerRun run(BenchPlanner planner, std::uint64_t seed, const RunLimits& limits) const;
+    PlannerRun run(const PlannerConfig& config, std::uint64_t seed, const RunLimits& limits) const;
 
 private:
-    PlannerRun run_gridnav(BenchPlanner planner, std::uint64_t seed, const RunLimits& limits) const;
-    PlannerRun run_ompl(BenchPlanner planner, const RunLimits& limits) const;
+    PlannerRun run_gridnav(const PlannerConfig& config, std::uint64_t seed, const RunLimits& limits) const;
+    PlannerRun run_ompl(const PlannerConfig& config, const RunLimits& limits) const;
 
     const BenchProblem& problem_;
     ompl::base::SpaceInformationPtr si_;
