@@ -249,3 +249,18 @@ def test_planning_on_the_map(canonical, canonical_run):
     with pytest.raises(ValueError, match="unknown cells occupied.*start"):
         gridnav.run_planning(canonical, canonical.with_planning(on="map", unknown="occupied").planning,
                              canonical_run.log_odds[-1])
+
+
+def test_a_planning_run_reports_gamma_for_the_rrt_star_family(canonical):
+    gammas = {}
+    for planner in ("rrt", "rrt-star", "rrt-connect", "informed-rrt-star", "any-angle"):
+        spec = canonical.with_planning(planner=planner, max_iterations=3000, **FAST).planning
+        run = gridnav.run_planning(canonical, spec)
+        gammas[planner] = run.gamma
+        if run.gamma is not None:
+            assert run.gamma == run.result.gamma  # the constant the run ended with
+    assert gammas["rrt"] is gammas["rrt-connect"] is gammas["any-angle"] is None
+    planner = gridnav.RrtPlanner(gridnav.build_world(canonical.world), planner="rrt-star")
+    assert gammas["rrt-star"] == planner.gamma  # RRT*'s is the free area's throughout
+    # Informed RRT* ends with the informed set's, smaller than the free area's once it has pruned.
+    assert 0 < gammas["informed-rrt-star"] < gammas["rrt-star"]

@@ -15,12 +15,31 @@ from gridnav.sources.sensor import new_log_odds_grid
 from gridnav.sources.world import build_world, check_point_free, check_scenario
 
 
+# What the planners use of the settings, for the files and the pictures (the core's RrtPlanner
+# docstring is the authority). RRT-Connect joins its goal tree, rooted at the goal point, exactly, and
+# the any-angle search ends at the goal: neither uses a goal radius.
+GOAL_RADIUS_PLANNERS = ("rrt", "rrt-star", "informed-rrt-star")
+# The planners with an RRT* neighbourhood radius; Informed RRT*'s shrinks with the informed set.
+GAMMA_PLANNERS = ("rrt-star", "informed-rrt-star")
+# The anytime planners: they keep improving after the first solution, and have a convergence plot.
+ANYTIME_PLANNERS = ("rrt-star", "informed-rrt-star")
+# The exact optimum: a path and no tree.
+TREELESS_PLANNERS = ("any-angle",)
+
+
+def reported_gamma(planner: str, result: _core.PlannerResult) -> float | None:
+    """The RRT* radius constant a run ended with (Informed RRT*: the informed set's), None for the
+    planners without one."""
+    return float(result.gamma) if planner in GAMMA_PLANNERS else None
+
+
 class RrtPlanner(_core.RrtPlanner):
-    """RRT / RRT* on an OccupancyGrid: the core's planner with the defaults of PlannerSettings.
+    """The core's planners (RRT, RRT*, RRT-Connect, Informed RRT*, the any-angle optimum) on an
+    OccupancyGrid, with the defaults of PlannerSettings.
 
     Options (keywords): planner, nearest, step, goal_bias, goal_radius, max_iterations, time_limit,
-    keep_running, gamma, robot_radius, seed (see ``gridnav.PlannerSettings``). An unknown option
-    raises TypeError, a bad value ValueError naming it.
+    keep_running, gamma, robot_radius, seed, shortcut (see ``gridnav.PlannerSettings``). An unknown
+    option raises TypeError, a bad value ValueError naming it.
     """
 
     def __init__(self, grid: _core.OccupancyGrid, settings: PlannerSettings | None = None, **options: Any) -> None:
@@ -47,8 +66,9 @@ class PlanningRun:
     occupied: uint8 (height, width), the grid planned on before inflation, 1 = occupied.
     inflated: uint8 (height, width), the cells the planner avoided (occupied or within the robot
               radius of an occupied cell); equal to ``occupied`` without a robot radius.
-    spec:     the settings used; keep_running and gamma as the planner resolved them (gamma is None
-              for RRT).
+    spec:     the settings used; keep_running and gamma as the planner resolved them (gamma is the
+              one the run ended with, Informed RRT*'s from the informed set; None for the planners
+              without one, see GAMMA_PLANNERS).
     Planning on a mapped grid (``spec.on == "map"``) also keeps:
     log_odds:       float32 (height, width), the mapped grid planned on (None on the world).
     unknown_length: the length of the path inside cells never observed (see unknown_length; None on
@@ -122,7 +142,7 @@ def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
         inflated=planner.planning_grid.cells.copy(),
         spec=spec,
         keep_running=planner.keep_running,
-        gamma=planner.gamma if spec.planner == "rrt-star" else None,
+        gamma=reported_gamma(spec.planner, result),
         geometry=grid.geometry,
         log_odds=None if mapped is None else mapped.log_odds.copy(),
         unknown_length=None if mapped is None else unknown_length(mapped, result.path),
@@ -136,5 +156,6 @@ def shortest_path(grid: _core.OccupancyGrid, start, goal) -> tuple[float, np.nda
     return float(optimum.length), np.asarray(optimum.path).reshape(-1, 2)
 
 
-__all__ = ["PlannerSettings", "PlanningRun", "RrtPlanner", "mapped_grid", "plan", "planning_grid", "run_planning",
+__all__ = ["ANYTIME_PLANNERS", "GAMMA_PLANNERS", "GOAL_RADIUS_PLANNERS", "PlannerSettings", "PlanningRun", "RrtPlanner",
+           "TREELESS_PLANNERS", "mapped_grid", "plan", "planning_grid", "reported_gamma", "run_planning",
            "shortest_path"]
