@@ -1,5 +1,5 @@
-"""The files a planning run writes: the tree-and-path picture, a JSON summary and, for RRT*, the
-convergence plot. Every file is written atomically."""
+"""The files a planning run writes: the tree-and-path picture, a JSON summary and, for the anytime
+planners (RRT*, Informed RRT*), the convergence plot. Every file is written atomically."""
 
 from __future__ import annotations
 
@@ -10,12 +10,20 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from matplotlib.figure import Figure
 
 from gridnav.config import PLANNER_TITLES
 from gridnav.io.atomic import atomic_write
 from gridnav.io.mapping_files import save_figure
-from gridnav.pipelines.planning import PlanningRun
+from gridnav.pipelines.planning import (ANYTIME_PLANNERS, GOAL_RADIUS_PLANNERS, TREELESS_PLANNERS, PlanningRun,
+                                       reported_gamma)
 from gridnav.viz.plan_figures import convergence_figure, plan_figure
+
+# The planners whose plan.json is one of the canonical outputs (`gridnav run`'s plan_rrt.json and
+# plan_rrt_star.json, without the shortcut): their key set stays what it was before the set-up time was
+# measured, so that a file compared with an older run of the same seed differs only in its timings.
+# Every other plan reports setup_s (see reports_setup).
+CANONICAL_KEY_SET_PLANNERS = ("rrt", "rrt-star")
 
 
 def _number(value: float | None) -> float | None:
@@ -33,9 +41,22 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
     world coordinates (for the canonical map, the assignment's cell indices: x right, y down), or
     the map's (metres, y up, for a ROS map).
 
-    Planning on a mapped grid adds ``occupied_above``, ``unknown`` and ``unknown_length`` (the
-    length of the path inside cells never observed); planning on a map file adds ``map`` (the file)
-    and ``frame``. Planning on the world writes none of them, so its file is what it always was."""
+    Keys that apply to some runs only, each written only then, so that the canonical outputs keep
+    their keys (see CANONICAL_KEY_SET_PLANNERS):
+
+    - ``goal_tree_size`` (RRT-Connect): the vertices of the tree grown from the goal (``tree_size``
+      counts the start tree's).
+    - ``setup_s``: the seconds the planner's construction took (not in ``elapsed_s``), for every
+      planner but RRT and RRT*, and for any plan with the shortcut.
+    - ``length_before_shortcut``, ``path_before_shortcut``, ``shortcut_time_s`` and ``shortcut``
+      (true), with the shortcut: the planner's own path and its length; ``path`` and
+      ``path_length`` are the shortcut's, and ``shortcut_time_s`` is included in ``elapsed_s``.
+    - Planning on a mapped grid adds ``occupied_above``, ``unknown`` and ``unknown_length`` (the
+      length of the path inside cells never observed); planning on a map file adds ``map`` (the
+      file) and ``frame``.
+
+    ``gamma`` is the RRT* radius constant the run ended with (Informed RRT*: the informed set's),
+    null for the planners without one."""
     r, s = run.result, run.spec
     summary: dict[str, Any] = {
         "status": r.status,
@@ -45,9 +66,22 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
         "path_length": _number(r.path_length),
         "iterations": int(r.iterations),
         "tree_size": int(r.tree_size),
+    }
+    if s.planner == "rrt-connect":
+        summary["goal_tree_size"] = len(r.goal_nodes)
+    if s.shortcut:
+        summary["length_before_shortcut"] = _number(r.length_before_shortcut)
+        summary["path_before_shortcut"] = r.path_before_shortcut.tolist()
+    summary |= {
         "time_to_first_solution_s": _number(r.time_to_first_solution_s),
         "first_solution_iteration": int(r.first_solution_iteration) if r.solved else None,
         "elapsed_s": float(r.elapsed_s),
+    }
+    if reports_setup(run):
+        summary["setup_s"] = float(r.setup_s)
+    if s.shortcut:
+        summary["shortcut_time_s"] = float(r.shortcut_time_s)
+    summary |= {
         "stop_reason": r.stop_reason,
         "improvements": [{"iteration": int(i), "time_s": float(t), "length": float(n)} for i, t, n in r.improvements],
         "start": list(s.start),
@@ -59,10 +93,13 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
         "time_limit_s": _number(s.time_limit),
         "keep_running": run.keep_running,
         "nearest": s.nearest,
-        "gamma": _number(run.gamma) if run.gamma is not None else None,
+        # From the result rather than run.gamma, so that every pipeline's run reports it alike.
+        "gamma": _number(reported_gamma(s.planner, r)),
         "robot_radius": s.robot_radius,
         "on": s.on,
     }
+    if s.shortcut:
+        summary["shortcut"] = True
     if s.on == "map":
         summary["occupied_above"] = s.occupied_above
         summary["unknown"] = s.unknown
@@ -74,6 +111,12 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
     return summary
 
 
+def reports_setup(run: PlanningRun) -> bool:
+    """Whether plan.json has ``setup_s``: not for the canonical outputs' planners without the shortcut
+    (CANONICAL_KEY_SET_PLANNERS), for every other plan."""
+    return run.spec.planner not in CANONICAL_KEY_SET_PLANNERS or run.spec.shortcut
+
+
 def summary_json(summary: dict[str, Any]) -> str:
     """Strict JSON (no NaN), one top-level key a line so that the file reads well and diffs well."""
     lines = [f" {json.dumps(k)}: {json.dumps(v, allow_nan=False)}" for k, v in summary.items()]
@@ -81,29 +124,61 @@ def summary_json(summary: dict[str, Any]) -> str:
 
 
 def plan_title(run: PlanningRun) -> str:
+    """Two lines (three on a map, where the unknown length needs its own): the planner and the grid,
+    the outcome, then what the planner did, in the terms it has (two trees for RRT-Connect, corners
+    and no tree for the exact optimum)."""
     r, s = run.result, run.spec
     name = PLANNER_TITLES[s.planner]
+    name = name[:1].upper() + name[1:]  # it begins the title: "Any-angle optimum"
     where = "the ground truth" if s.on == "world" else f"the mapped grid, unknown = {s.unknown}"
     if run.map_file is not None:
         where = f"{Path(run.map_file).name}, unknown = {s.unknown}"
     unit = " m" if length_unit(run) == "m" else ""
     if r.solved:
         outcome = f"path {r.path_length:.2f}{unit} long"
+        if s.shortcut:
+            outcome += f" after the shortcut ({r.length_before_shortcut:.2f}{unit} before)"
         if run.unknown_length is not None:
             outcome += f", {run.unknown_length:.2f}{unit} of it through unknown cells"
     else:
-        outcome = "no path within the budget"
-    stats = (f"{r.tree_size} vertices, {r.iterations} iterations, step {s.step:g}{unit}, "
-             f"goal bias {s.goal_bias:g}, seed {s.seed}")
-    if run.unknown_length is not None:  # on a map the unknown length makes the line too long: one more
+        outcome = "no path within the budget" if s.planner not in TREELESS_PLANNERS else "no path"
+    if s.planner in TREELESS_PLANNERS:
+        bends = f"{len(r.path) - 2} corners" if r.solved else "no corners"
+        stats = f"the exact shortest path for a point robot: {bends}, no tree"
+    elif s.planner == "rrt-connect":  # no goal bias: the goal tree grows towards the start tree instead
+        stats = (f"{r.tree_size} + {len(r.goal_nodes)} vertices (start + goal tree), {r.iterations} iterations, "
+                 f"step {s.step:g}{unit}, seed {s.seed}")
+    else:
+        stats = (f"{r.tree_size} vertices, {r.iterations} iterations, step {s.step:g}{unit}, "
+                 f"goal bias {s.goal_bias:g}, seed {s.seed}")
+    if run.unknown_length is not None or s.shortcut:  # too long for one line with the planner's name
         return f"{name} on {where}\n{outcome}\n{stats}"
     return f"{name} on {where}: {outcome}\n{stats}"
+
+
+def run_figure(run: PlanningRun, outlines: np.ndarray | None = None) -> Figure:
+    """The picture of a run (a matplotlib Figure): the map, the tree or RRT-Connect's two trees, the
+    path (with the shortcut, the planner's own path dashed under it; for the exact optimum, the
+    corners it bends at), start, goal and, for the planners that use one, the goal radius."""
+    r, s = run.result, run.spec
+    metric = length_unit(run) == "m"
+    return plan_figure(
+        run.occupied, run.geometry, r.nodes, r.parents, r.path, s.start, s.goal,
+        s.goal_radius if s.planner in GOAL_RADIUS_PLANNERS else 0.0, plan_title(run),
+        inflated=run.inflated if s.robot_radius > 0 else None, outlines=outlines, log_odds=run.log_odds,
+        y_up=metric, unit="m" if metric else "",
+        goal_nodes=r.goal_nodes if s.planner == "rrt-connect" else None,
+        goal_parents=r.goal_parents if s.planner == "rrt-connect" else None,
+        path_before_shortcut=r.path_before_shortcut if s.shortcut else None,
+        corners=s.planner in TREELESS_PLANNERS,
+        path_name="exact shortest path" if s.planner in TREELESS_PLANNERS and not s.shortcut else "path")
 
 
 def write_planning_files(run: PlanningRun, out_dir: Path, stem: str = "plan", optimum: float | None = None,
                          outlines: np.ndarray | None = None,
                          progress: Callable[[str], None] | None = None) -> list[Path]:
-    """Write ``{stem}.png`` (map, tree, path), ``{stem}.json`` and, for RRT*, ``{stem}_convergence.png``.
+    """Write ``{stem}.png`` (see run_figure), ``{stem}.json`` (see plan_summary) and, for the anytime
+    planners (RRT*, Informed RRT*), ``{stem}_convergence.png``.
 
     On a mapped grid (``run.log_odds``) the picture shows the map's probabilities under the tree; on
     a metric map (a ROS map) y grows upward and the axes are in metres.
@@ -115,17 +190,13 @@ def write_planning_files(run: PlanningRun, out_dir: Path, stem: str = "plan", op
     r, s = run.result, run.spec
     written = []
     path = out_dir / f"{stem}.png"
-    metric = length_unit(run) == "m"
-    fig = plan_figure(run.occupied, run.geometry, r.nodes, r.parents, r.path, s.start, s.goal, s.goal_radius,
-                      plan_title(run), inflated=run.inflated if s.robot_radius > 0 else None, outlines=outlines,
-                      log_odds=run.log_odds, y_up=metric, unit="m" if metric else "")
-    save_figure(fig, path)
+    save_figure(run_figure(run, outlines), path)
     written.append(path)
     if progress is not None:
         progress(f"wrote {path.name}")
-    if s.planner == "rrt-star":
+    if s.planner in ANYTIME_PLANNERS:
         path = out_dir / f"{stem}_convergence.png"
-        title = f"RRT*: best path length, seed {s.seed}"
+        title = f"{PLANNER_TITLES[s.planner]}: best path length, seed {s.seed}"
         save_figure(convergence_figure(r.improvements, r.iterations, r.elapsed_s, optimum, title, length_unit(run)),
                     path)
         written.append(path)
