@@ -10,10 +10,19 @@ import pytest
 
 import gridnav
 from gridnav.cli import main
+from gridnav.config import PLANNERS
 from independent_geometry import path_is_collision_free
 
 PNG = b"\x89PNG\r\n\x1a\n"
 KEYS = {"status", "planner", "seed", "path", "path_length", "iterations", "tree_size", "time_to_first_solution_s"}
+# The keys of the canonical outputs, plan_rrt.json and plan_rrt_star.json, in order, as `gridnav run`
+# wrote them before RRT-Connect, Informed RRT*, the any-angle planner, the shortcut and the set-up time.
+CANONICAL_KEYS = ["status", "planner", "seed", "path", "path_length", "iterations", "tree_size",
+                  "time_to_first_solution_s", "first_solution_iteration", "elapsed_s", "stop_reason", "improvements",
+                  "start", "goal", "goal_radius", "step", "goal_bias", "max_iterations", "time_limit_s",
+                  "keep_running", "nearest", "gamma", "robot_radius", "on"]
+SHORTCUT_KEYS = {"length_before_shortcut", "path_before_shortcut", "shortcut_time_s", "shortcut"}
+ANYTIME = ("rrt-star", "informed-rrt-star")
 
 
 def canonical_text() -> str:
@@ -28,10 +37,27 @@ def scenario_file(tmp_path, old: str, new: str, name: str = "s.toml"):
     return path
 
 
-def read_plan(out):
-    assert (out / "plan.png").read_bytes()[:8] == PNG
+def strict_json(text: str):
+    """JSON as the standard has it: NaN and Infinity are refused."""
+    def refuse(name):
+        raise ValueError(f"not JSON: {name}")
+
+    return json.loads(text, parse_constant=refuse)
+
+
+def read_plan(out, stem="plan"):
+    assert (out / f"{stem}.png").read_bytes()[:8] == PNG
     assert not list(out.glob(".*.tmp"))
-    return json.loads((out / "plan.json").read_text())
+    return strict_json((out / f"{stem}.json").read_text())
+
+
+def check_doc_path(doc, cells, key="path"):
+    """A path of plan.json from the start to exactly the goal, free by the independent check, and its
+    length recomputed."""
+    path = np.array(doc[key])
+    assert path.shape[1] == 2 and tuple(path[0]) == tuple(doc["start"]) and tuple(path[-1]) == tuple(doc["goal"])
+    assert path_is_collision_free(path, cells, (0.5, 0.5), 1.0)
+    return float(np.hypot(*np.diff(path, axis=0).T).sum())
 
 
 def test_canonical_planning_table(canonical):
@@ -143,15 +169,94 @@ def test_scenario_without_planning(tmp_path, capsys):
     assert "no [planning] table" in capsys.readouterr().err
 
 
-def test_run_maps_then_plans_with_both(tmp_path, capsys):
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_every_planner_through_the_cli(tmp_path, canonical, planner):
+    out = tmp_path / planner
+    assert main(["plan", "--out", str(out), "--planner", planner, "--max-iterations", "2000", "--seed", "2"]) == 0
+    doc = read_plan(out)
+    assert KEYS <= set(doc) and doc["planner"] == planner and doc["status"] == "solved"
+    length = check_doc_path(doc, gridnav.build_world(canonical.world).cells)
+    assert doc["path_length"] == pytest.approx(length, rel=1e-12) and doc["path_length"] >= 617.49
+    assert (out / "plan_convergence.png").exists() == (planner in ANYTIME)
+    # The set-up time is new for every planner but the canonical outputs' two (see plan_summary).
+    assert ("setup_s" in doc) == (planner not in ("rrt", "rrt-star"))
+    assert doc.get("setup_s", 1) > 0 and not SHORTCUT_KEYS & set(doc)
+    assert ("goal_tree_size" in doc) == (planner == "rrt-connect")
+    assert (doc["gamma"] is not None) == (planner in ANYTIME)
+    if planner == "rrt-connect":
+        assert doc["goal_tree_size"] >= 2 and doc["stop_reason"] == "first_solution"
+    if planner == "any-angle":
+        assert doc["tree_size"] == 0 and doc["iterations"] == 0 and doc["stop_reason"] == "search_complete"
+        assert doc["path_length"] == pytest.approx(gridnav.shortest_path(
+            gridnav.build_world(canonical.world), (70, 422), (658, 435))[0], rel=1e-15)
+
+
+def test_informed_rrt_star_reports_the_informed_sets_gamma(tmp_path):
+    docs = {}
+    for planner in ANYTIME:
+        out = tmp_path / planner
+        assert main(["plan", "--out", str(out), "--planner", planner, "--max-iterations", "4000"]) == 0
+        docs[planner] = read_plan(out)
+    # The same free area, so the same gamma to begin with; the informed set is smaller.
+    assert 0 < docs["informed-rrt-star"]["gamma"] < docs["rrt-star"]["gamma"]
+
+
+def test_plan_lists_every_planner_and_the_shortcut(capsys):
+    assert main(["plan", "--help"]) == 0
+    text = " ".join(capsys.readouterr().out.split())
+    assert "{" + ",".join(PLANNERS) + "}" in text and "--shortcut, --no-shortcut" in text
+    assert main(["plan", "--out", "never", "--planner", "prm"]) == 2
+    assert "invalid choice: 'prm'" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("planner", ["rrt", "rrt-connect"])
+def test_plan_with_the_shortcut(tmp_path, canonical, planner):
+    out = tmp_path / "cut"
+    args = ["plan", "--out", str(out), "--planner", planner, "--seed", "3"]
+    assert main([*args, "--shortcut"]) == 0
+    doc = read_plan(out)
+    cells = gridnav.build_world(canonical.world).cells
+    assert SHORTCUT_KEYS | {"setup_s"} <= set(doc) and doc["shortcut"] is True
+    after, before = check_doc_path(doc, cells), check_doc_path(doc, cells, "path_before_shortcut")
+    assert doc["path_length"] == pytest.approx(after, rel=1e-12)
+    assert doc["length_before_shortcut"] == pytest.approx(before, rel=1e-12)
+    assert doc["path_length"] <= doc["length_before_shortcut"]
+    assert 0 < doc["shortcut_time_s"] <= doc["elapsed_s"] and doc["setup_s"] > 0
+    # The path before the shortcut is the planner's own: the same as without the shortcut.
+    plain = tmp_path / "plain"
+    assert main([*args, "--no-shortcut", "--out", str(plain)]) == 0
+    plain_doc = read_plan(plain)
+    assert plain_doc["path"] == doc["path_before_shortcut"] and not SHORTCUT_KEYS & set(plain_doc)
+
+
+def test_plan_any_angle_has_no_tree(tmp_path, capsys):
+    out = tmp_path / "exact"
+    assert main(["plan", "--out", str(out), "--planner", "any-angle"]) == 0
+    doc = read_plan(out)
+    assert doc["tree_size"] == 0 and len(doc["path"]) == 4 and doc["path_length"] == pytest.approx(617.49, abs=5e-3)
+    assert not (out / "plan_convergence.png").exists()
+    assert "2 corners" in capsys.readouterr().err
+
+
+def test_run_maps_then_plans_with_four_planners(tmp_path, capsys):
     scenario = scenario_file(tmp_path, "max_iterations = 50000", "max_iterations = 3000")
     out = tmp_path / "run"
     assert main(["run", "--scenario", str(scenario), "--out", str(out)]) == 0
-    for name in ("map_step_10.png", "plan_rrt.png", "plan_rrt_star.png", "plan_rrt_star_convergence.png"):
+    for name in ("map_step_10.png", "plan_rrt.png", "plan_rrt_star.png", "plan_rrt_star_convergence.png",
+                 "plan_rrt_connect.png", "plan_informed_rrt_star.png", "plan_informed_rrt_star_convergence.png"):
         assert (out / name).read_bytes()[:8] == PNG, name
-    rrt = json.loads((out / "plan_rrt.json").read_text())
-    star = json.loads((out / "plan_rrt_star.json").read_text())
-    assert (rrt["planner"], star["planner"]) == ("rrt", "rrt-star")
-    assert rrt["status"] == star["status"] == "solved" and star["iterations"] == 3000
+    docs = {p: strict_json((out / f"plan_{p.replace('-', '_')}.json").read_text())
+            for p in ("rrt", "rrt-star", "rrt-connect", "informed-rrt-star")}
+    assert all(doc["planner"] == p and doc["status"] == "solved" for p, doc in docs.items())
+    # The canonical outputs keep their keys, in their order; the new planners add what applies to them.
+    assert list(docs["rrt"]) == list(docs["rrt-star"]) == CANONICAL_KEYS
+    assert set(docs["rrt-connect"]) == set(CANONICAL_KEYS) | {"goal_tree_size", "setup_s"}
+    assert set(docs["informed-rrt-star"]) == set(CANONICAL_KEYS) | {"setup_s"}
+    # And their values: RRT's seed-1 path as the planner always grew it (see test_planners).
+    assert docs["rrt"]["path_length"] == pytest.approx(936.6628306490289, rel=1e-13)
+    assert (docs["rrt"]["tree_size"], docs["rrt"]["iterations"]) == (306, 340)
+    assert docs["rrt-star"]["iterations"] == docs["informed-rrt-star"]["iterations"] == 3000
     err = capsys.readouterr().err
-    assert "plan: RRT solved" in err and "plan: RRT* solved" in err and "wrote plan_rrt_star.png" in err
+    for name in ("RRT", "RRT*", "RRT-Connect", "Informed RRT*"):
+        assert f"plan: {name} solved" in err
+    assert "wrote plan_rrt_star.png" in err and "longer than the optimum 617.49" in err

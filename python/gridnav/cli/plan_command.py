@@ -1,5 +1,6 @@
-"""``gridnav plan``: plan the scenario's query, or a query on a map file (``--map``); the
-tree-and-path picture, plan.json and, for RRT*, the convergence plot.
+"""``gridnav plan``: plan the scenario's query, or a query on a map file (``--map``), with any of the
+core's planners; the tree-and-path picture, plan.json and, for RRT* and Informed RRT*, the
+convergence plot.
 
 With ``--map`` (a ROS map_server YAML or a map.npz of ``gridnav.save_map``) the map replaces the
 scenario's world, and no scenario is read: ``--start`` and ``--goal`` are required and in the map's
@@ -22,7 +23,7 @@ from gridnav.io.loaded_map import LoadedMap
 from gridnav.io.planning_files import length_unit, write_planning_files
 from gridnav.io.saved_map import load_map
 from gridnav.pipelines.map_planning import map_planning_spec, run_map_planning
-from gridnav.pipelines.planning import PlanningRun, run_planning, shortest_path
+from gridnav.pipelines.planning import ANYTIME_PLANNERS, TREELESS_PLANNERS, PlanningRun, run_planning, shortest_path
 from gridnav.sources.world import build_world, check_scenario
 
 PLANNING_OPTIONS = tuple(PlanningConfig.model_fields)
@@ -32,10 +33,12 @@ MAP_QUERY = ("start", "goal")
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("plan", help="plan the scenario's query, or a query on a map file: plan.png and plan.json",
-                       description="Plan with RRT or RRT* from the scenario's start to its goal (options "
-                                   "override the scenario's [planning] table), or with --map on a map file. "
-                                   "Writes DIR/plan.png, DIR/plan.json and, for RRT*, DIR/plan_convergence.png. "
-                                   "Exit code 1 when no path was found within the budget.")
+                       description="Plan from the scenario's start to its goal with RRT, RRT*, RRT-Connect, "
+                                   "Informed RRT* or the exact any-angle optimum (options override the "
+                                   "scenario's [planning] table), or with --map on a map file. Writes "
+                                   "DIR/plan.png, DIR/plan.json and, for RRT* and Informed RRT*, "
+                                   "DIR/plan_convergence.png. Exit code 1 when no path was found within the "
+                                   "budget.")
     add_common(p)
     p.add_argument("--map", type=Path, default=None, metavar="FILE",
                    help="plan on this map instead of the scenario's world: a ROS map_server YAML or a map.npz "
@@ -48,19 +51,32 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def _report(name: str, run: PlanningRun) -> None:
-    r = run.result
+    r, s = run.result, run.spec
     unit = " m" if length_unit(run) == "m" else ""
-    if r.solved:
-        unknown = "" if run.unknown_length is None else f", {run.unknown_length:.2f}{unit} through unknown cells"
-        say(f"plan: {name} solved: path {r.path_length:.2f}{unit} long{unknown}, {r.tree_size} vertices, "
+    if not r.solved and s.planner in TREELESS_PLANNERS:
+        say(f"plan: {name}: no path exists (the search is complete, {r.elapsed_s:.3f} s)")
+        return
+    if not r.solved:
+        say(f"plan: {name} found no path: {r.iterations} iterations in {r.elapsed_s:.2f} s ({r.stop_reason})")
+        return
+    unknown = "" if run.unknown_length is None else f", {run.unknown_length:.2f}{unit} through unknown cells"
+    if s.planner in TREELESS_PLANNERS:
+        say(f"plan: {name} solved: path {r.path_length:.2f}{unit} long{unknown}, {len(r.path) - 2} corners, "
+            f"in {r.elapsed_s:.3f} s")
+    else:
+        vertices = (f"{r.tree_size} + {len(r.goal_nodes)} vertices" if s.planner == "rrt-connect"
+                    else f"{r.tree_size} vertices")
+        say(f"plan: {name} solved: path {r.path_length:.2f}{unit} long{unknown}, {vertices}, "
             f"{r.iterations} iterations in {r.elapsed_s:.2f} s (first solution after {r.first_solution_iteration} "
             f"iterations, {r.time_to_first_solution_s:.3f} s)")
-    else:
-        say(f"plan: {name} found no path: {r.iterations} iterations in {r.elapsed_s:.2f} s ({r.stop_reason})")
+    if s.shortcut:
+        say(f"plan: the shortcut: {r.length_before_shortcut:.2f}{unit} -> {r.path_length:.2f}{unit} in "
+            f"{1000 * r.shortcut_time_s:.2f} ms")
 
 
 def plan_scenario(scenario: Scenario, out: Path, stem: str, log_odds: np.ndarray | None = None) -> PlanningRun:
-    """Plan the scenario's query and write {stem}.png / .json (and {stem}_convergence.png for RRT*)."""
+    """Plan the scenario's query and write {stem}.png / .json (and {stem}_convergence.png for RRT* and
+    Informed RRT*)."""
     spec = scenario.planning
     name = PLANNER_TITLES[spec.planner]
     where = "the ground truth" if spec.on == "world" else f"the mapped grid (unknown cells {spec.unknown})"
@@ -72,7 +88,7 @@ def plan_scenario(scenario: Scenario, out: Path, stem: str, log_odds: np.ndarray
     optimum = None
     if spec.on == "world" and spec.robot_radius == 0:
         optimum, _ = shortest_path(build_world(scenario.world), spec.start, spec.goal)
-        if spec.planner == "rrt-star" and r.solved:
+        if spec.planner in ANYTIME_PLANNERS and r.solved:
             say(f"plan: {name} is {100 * (r.path_length / optimum - 1):.2f} % longer than the optimum {optimum:.2f}")
     # On the mapped grid the picture shows the map's probabilities, not the ground truth.
     write_planning_files(result, out, stem, optimum=optimum, progress=lambda m: say(f"plan: {m}"))
@@ -81,7 +97,7 @@ def plan_scenario(scenario: Scenario, out: Path, stem: str, log_odds: np.ndarray
 
 def plan_map_file(loaded: LoadedMap, spec: PlanningConfig, out: Path, stem: str = "plan") -> PlanningRun:
     """Plan ``spec``'s query on a map read from a file and write {stem}.png / .json (and the
-    convergence plot for RRT*)."""
+    convergence plot for RRT* and Informed RRT*)."""
     name = PLANNER_TITLES[spec.planner]
     g = loaded.geometry
     unit = " m" if loaded.frame == "metric" else ""

@@ -1,4 +1,5 @@
-"""``gridnav run``: everything on the scenario: mapping, then planning with RRT and with RRT*."""
+"""``gridnav run``: everything on the scenario: mapping, then planning with RRT, RRT*, RRT-Connect and
+Informed RRT*."""
 
 from __future__ import annotations
 
@@ -11,15 +12,20 @@ from gridnav.config import MappingConfig
 from gridnav.sources.world import check_scenario
 
 RUN_OPTIONS = ("extra_pose",)
-# The assignment's planners: RRT as in its pseudo-code, and RRT* continuing to improve.
-RUN_PLANNERS = ("rrt", "rrt-star")
+# The assignment's planners first, RRT as in its pseudo-code and RRT* continuing to improve (their
+# files are the canonical outputs and stay as they were), then the fastest to a first solution
+# (RRT-Connect) and the best anytime planner (Informed RRT*). The exact any-angle optimum is not a
+# planner here: it is the reference line of the convergence plots, and its length is printed.
+RUN_PLANNERS = ("rrt", "rrt-star", "rrt-connect", "informed-rrt-star")
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("run", help="everything on the scenario: mapping, then planning with RRT and RRT*",
+    p = sub.add_parser("run", help="everything on the scenario: mapping, then planning with RRT, RRT*, "
+                                   "RRT-Connect and Informed RRT*",
                        description="Map the scenario (see `gridnav map`), then plan its query with each planner: "
-                                   "plan_rrt.png/.json, plan_rrt_star.png/.json and "
-                                   "plan_rrt_star_convergence.png.")
+                                   "plan_rrt.png/.json, plan_rrt_star.png/.json, plan_rrt_star_convergence.png, "
+                                   "plan_rrt_connect.png/.json, plan_informed_rrt_star.png/.json and "
+                                   "plan_informed_rrt_star_convergence.png.")
     add_common(p)
     add_schema_options(p, MappingConfig, RUN_OPTIONS)
     p.set_defaults(func=run)
