@@ -30,7 +30,7 @@ def _log_log_axes(ax: Any, xlabel: str, ylabel: str, title: str = "") -> None:
 def plot_convergence(curves: dict[str, tuple[list[float], list[float]]], budgets: tuple[float, ...],
                      path: Path) -> Path:
     """Median gap to the optimum (fraction) against time, per planner; gaps still infinite are not drawn."""
-    fig, ax = plt.subplots(figsize=(7, 4.2))
+    fig, ax = plt.subplots(figsize=(8, 5))
     for label, (times, gaps) in curves.items():
         finite = [(t, 100 * g) for t, g in zip(times, gaps) if math.isfinite(g) and g > 0]
         if finite:
@@ -38,8 +38,8 @@ def plot_convergence(curves: dict[str, tuple[list[float], list[float]]], budgets
     for b in budgets:
         ax.axvline(b, color="grey", linestyle=":", linewidth=1)
     _log_log_axes(ax, "time (s)", "median gap to the optimum (%)",
-                  "Canonical problem: the RRT* family, median over the seeds")
-    ax.legend()
+                  "Canonical problem: every anytime planner at its best setting, median over the seeds")
+    ax.legend(fontsize="small")
     return save_figure(fig, path, DPI)
 
 
