@@ -72,7 +72,10 @@ build/bench/.configured: build/.apt-done build/.bench-apt-done CMakeLists.txt
 	cmake -S . -B build/bench -DGRIDNAV_BUILD_BENCHMARKS=ON -DCMAKE_BUILD_TYPE=Release
 	touch $@
 
+# The planning section's Python peers (benchmarks/requirements-peers.txt) go into the same venv, but
+# only for the benchmarks: they are not dependencies of gridnav.
 bench: $(VENV)/.installed build/bench/.configured
+	$(PY) -m pip install -q -r benchmarks/requirements-peers.txt
 	cmake --build build/bench -j$(JOBS) --target gridnav_bench gridnav_plan_bench
 	$(PY) benchmarks/run_all.py --bench-exe build/bench/gridnav_bench --plan-bench-exe build/bench/gridnav_plan_bench
 

@@ -30,7 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_commands import run_bench  # noqa: E402
 from machine import machine_description  # noqa: E402
 from mapping_section import mapping_throughput  # noqa: E402
-from planning_bench import planning  # noqa: E402
+from planning_bench import RETIRED_TARGETS, planning  # noqa: E402
 from real_log_section import real_log  # noqa: E402
 from report_format import markdown_table  # noqa: E402
 from scaling_section import scaling  # noqa: E402
@@ -42,6 +42,9 @@ ROOT = Path(__file__).resolve().parent.parent
 SECTIONS: dict[str, SectionFunction] = {"mapping": mapping_throughput, "scaling": scaling, "planning": planning,
                                         "real-log": real_log}
 TARGETS_HEADING = "## Targets"
+# Top-level keys of performance.json that their section rewrites whole rather than merges into, so that
+# figures of a design it has replaced do not linger beside the new ones.
+REPLACED_KEYS: dict[str, tuple[str, ...]] = {"planning": ("planning",)}
 
 
 def deep_merge(into: dict[str, Any], new: dict[str, Any]) -> dict[str, Any]:
@@ -92,7 +95,7 @@ def _spliced_report(old: str, sections: dict[str, Section], note: str) -> str:
     out, seen = [], set()
     for heading, text in blocks:
         if heading == TARGETS_HEADING:
-            rows = [targets.get(row[0], row) for row in _table_rows(text)]
+            rows = [targets.get(row[0], row) for row in _table_rows(text) if row[0] not in RETIRED_TARGETS]
             rows += [row for name, row in targets.items() if name not in {r[0] for r in rows}]
             text = _targets_markdown(rows) + "\n"
         elif heading in new_blocks:
@@ -154,6 +157,9 @@ def main() -> int:
     json_path = args.out_dir / "performance.json"
     md_path = args.out_dir / "performance.md"
     report: dict[str, Any] = json.loads(json_path.read_text()) if json_path.exists() else {}
+    for name in ran:
+        for key in REPLACED_KEYS.get(name, ()):
+            report.pop(key, None)
     for s in sections:
         deep_merge(report, s.data)
     targets = [t for s in sections for t in s.targets]
