@@ -18,7 +18,7 @@ from typing import Any
 from gridnav import _core
 from gridnav.config import PlannerSettings, PlanningConfig
 from gridnav.config.planner_settings import validated
-from gridnav.pipelines.planning import PlanningRun, RrtPlanner
+from gridnav.pipelines.planning import PlanningRun, RrtPlanner, reported_gamma
 from gridnav.pipelines.unknown_length import unknown_length
 from gridnav.sources.world import check_point_free
 
@@ -78,7 +78,7 @@ def run_map_planning(grid: _core.LogOddsGrid, spec: PlanningConfig, frame: str =
         inflated=planner.planning_grid.cells.copy(),
         spec=spec,
         keep_running=planner.keep_running,
-        gamma=planner.gamma if spec.planner == "rrt-star" else None,
+        gamma=reported_gamma(spec.planner, result),
         geometry=grid.geometry,
         log_odds=grid.log_odds.copy(),
         unknown_length=unknown_length(grid, result.path),
