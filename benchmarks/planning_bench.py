@@ -208,10 +208,19 @@ def compare(exe: Path, p: Problem, config_list: list[str], budget: float, seeds:
         raise RuntimeError(f"{len(invalid)} paths fail gridnav's exact check: {invalid[0]}")
     for r in runs:
         # An anytime run's trace must end at the path it returns: the gaps read from the trace are
-        # those of paths the planner would have returned.
-        if r["solved"] and r["improvements"] and abs(r["improvements"][-1][1] - r["final_length"]) > 1e-6 * r["final_length"]:
-            raise RuntimeError(f"{r['config']} on {r['problem']}: trace ends at {r['improvements'][-1][1]}, "
-                               f"path {r['final_length']}")
+        # those of paths the planner would have returned. AIT* may return one of its exact solutions
+        # that is a little longer than the best it added to the problem definition: its trace is then
+        # capped at the returned length (counted as `capped`), which is what the planner gives its user.
+        if not (r["solved"] and r["improvements"]):
+            continue
+        end, final = r["improvements"][-1][1], r["final_length"]
+        if abs(end - final) <= 1e-6 * final:
+            continue
+        if r["planner"] in BATCH_PLANNERS and end < final:
+            r["improvements"] = [[t, max(length, final)] for t, length in r["improvements"]]
+            r["capped"] = True
+        else:
+            raise RuntimeError(f"{r['config']} on {r['problem']}: trace ends at {end}, path {final}")
         if r["planner"].startswith("ompl-") and r["config"] == r["planner"] and r["planner"] not in BATCH_PLANNERS:
             if abs(r["setting"] - OMPL_DEFAULT_FRACTION * p.diagonal) > 1e-9 * p.diagonal:
                 raise RuntimeError(f"OMPL's default range {r['setting']} is not {OMPL_DEFAULT_FRACTION} of the diagonal")
@@ -340,12 +349,16 @@ def run_problem(exe: Path, p: Problem, budgets: tuple[float, ...], sweep_seeds: 
     return result
 
 
+def all_runs(pr: ProblemResult) -> list[dict[str, Any]]:
+    out = pr.first_sweep.runs + pr.first_final.runs
+    if pr.anytime_sweep:
+        out += pr.anytime_sweep.runs + [r for runs in pr.anytime_final.values() for r in runs.runs]
+    return out
+
+
 def check_optimum(pr: ProblemResult) -> None:
     """No planner may beat the optimum: a shorter path would prove the visibility graph wrong."""
-    all_runs = pr.first_sweep.runs + pr.first_final.runs
-    if pr.anytime_sweep:
-        all_runs += pr.anytime_sweep.runs + [r for runs in pr.anytime_final.values() for r in runs.runs]
-    shortest = min((r["final_length"] for r in all_runs if r["solved"]), default=math.inf)
+    shortest = min((r["final_length"] for r in all_runs(pr) if r["solved"]), default=math.inf)
     if shortest < pr.optimum * (1 - 1e-9):
         raise RuntimeError(f"{pr.p.name}: a path of {shortest} beats the optimum {pr.optimum}")
 
@@ -671,6 +684,8 @@ def planning(ctx: Context) -> Section:
         f"{format_number(1e3 * median(e2e['seeds']['times_s']))} ms"))
 
     total_planner_s = sum(seconds.values())
+    capped = sum(r.get("capped", False) for pr in results for r in all_runs(pr))
+    ait_runs = sum(r["planner"] == "ompl-aitstar" for pr in results for r in all_runs(pr))
     cost_rows = [[name, f"{counts[name]:,}", format_number(seconds[name], 3)] for name in seconds]
     md = f"""## Planning
 
@@ -684,7 +699,9 @@ interleaved, seed by seed, in one process, in an order that rotates with the see
 `solve()` is timed, both sides set up beforehand. Goal bias 0.05 and the goal region (within the goal
 radius of the goal point, with a free edge to it; the path ends at the goal point) are the same for
 all; the BIT* family samples the goal point itself. Every returned path passed gridnav's directed exact
-check, none beat the optimum, and every anytime trace ends at the path returned.
+check, none beat the optimum, and every anytime trace ends at the path returned (AIT* sometimes returns
+one of its exact solutions a little longer than the best it had reported: its trace is then capped at
+the returned length, in {capped} of its {ait_runs} runs).
 
 **The sweep.** A steer distance that suits one planner handicaps another, so each planner's setting
 is swept on every problem: the steer distance (OMPL's `setRange`) at {", ".join(f"{f:g}" for f in FRACTIONS)}
