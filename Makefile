@@ -2,6 +2,7 @@
 #   make run   - install what is missing, then run the canonical scenario into out/
 #   make test  - install what is missing, then the C++ tests (ctest) and the Python tests (pytest)
 #   make bench - the benchmarks (not part of the tests)
+#   make report - install what is missing, then write the report (report.md, report.html) into report/
 # Everything installs itself: Debian packages with apt-get, Python packages with pip into .venv.
 
 PYTHON ?= python3
@@ -14,13 +15,17 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # (python3.X-dev, which python3-dev depends on).
 export PYTHON_HEADERS_CHECK := import os, sys, sysconfig; sys.exit(not os.path.exists(os.path.join(sysconfig.get_paths()["include"], "Python.h")))
 
-.PHONY: run test bench deps cpp-test py-test stubs clean
+.PHONY: run test bench report deps cpp-test py-test stubs clean
 .DEFAULT_GOAL := run
 
 run: $(VENV)/.installed
 	$(VENV)/bin/gridnav run --out out
 
 test: cpp-test py-test
+
+# The assignment's questions answered from gridnav's own runs (a few minutes; it quotes docs/performance.json).
+report: $(VENV)/.installed
+	$(VENV)/bin/gridnav report --out report
 
 deps: build/.apt-done
 

@@ -8,14 +8,14 @@ from __future__ import annotations
 
 import sys
 
-from gridnav.cli import bag_command, carmen_command, map_command, plan_command, run_command
+from gridnav.cli import bag_command, carmen_command, map_command, plan_command, report_command, run_command
 from gridnav.cli.common import OneLineParser
 
 
 def build_parser() -> OneLineParser:
     parser = OneLineParser(prog="gridnav", description="Occupancy-grid mapping and RRT planning.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
-    for command in (map_command, plan_command, run_command, carmen_command, bag_command):
+    for command in (map_command, plan_command, run_command, carmen_command, bag_command, report_command):
         command.add_parser(sub)
     return parser
 
