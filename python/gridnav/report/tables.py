@@ -21,7 +21,8 @@ def number(value: float, digits: int = 3) -> str:
     if value.is_integer():
         return f"{int(value):,}"
     decimals = max(0, digits - 1 - math.floor(math.log10(abs(value))))
-    return f"{value:,.{decimals}f}"
+    text = f"{value:,.{decimals}f}"
+    return text.rstrip("0").rstrip(".") if "." in text else text  # 0.0500 -> 0.05
 
 
 @dataclass
