@@ -16,7 +16,8 @@ import matplotlib
 from jinja2 import Environment, PackageLoader, StrictUndefined
 
 from gridnav.io.atomic import atomic_write
-from gridnav.report import planning_section, task2_ray_casting, task3_tenth_measurement, task4_complexity
+from gridnav.report import (planning_section, task1_data_structure, task2_ray_casting, task3_tenth_measurement,
+                            task4_complexity)
 from gridnav.report.benchmark_record import BenchmarkRecord
 from gridnav.report.budgets import budgets
 from gridnav.report.context import ReportContext
@@ -24,7 +25,8 @@ from gridnav.report.html_page import anchor, write_html
 from gridnav.report.tables import number
 
 # The sections in the assignment's order; each module has TITLE, TEMPLATE, STEPS and build(ctx).
-SECTIONS: tuple[ModuleType, ...] = (task2_ray_casting, task3_tenth_measurement, task4_complexity, planning_section)
+SECTIONS: tuple[ModuleType, ...] = (task1_data_structure, task2_ray_casting, task3_tenth_measurement, task4_complexity,
+                                     planning_section)
 REPORT_TITLE = "gridnav: the robot-navigation assignment, answered from gridnav's own runs"
 
 
