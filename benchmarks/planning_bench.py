@@ -199,10 +199,44 @@ class Runs:
         return Runs(self.problem, self.runs + other.runs)
 
 
+# OMPL 1.5.2's AIT* can abort its process on an internal assertion (AITstar.cpp,
+# performForwardSearchIteration). So AIT* runs one seed per process (gridnav_plan_bench --first-seed,
+# which also seeds OMPL's generator from the seed), and a run whose process aborts counts as failed
+# (crashed); the other planners stay interleaved in one process.
+CRASH_PRONE = ("ompl-aitstar",)
+
+
+def crashed_run(config: str, problem: str, seed: int, budget: float) -> dict[str, Any]:
+    planner, _, value = config.partition("@")
+    return {"kind": "run", "problem": problem, "planner": planner, "config": config,
+            "setting": float(value) if value else float(OMPL_DEFAULT_BATCH), "seed": seed, "solved": False,
+            "path_valid": False, "time_to_first_solution_s": None, "first_length": None, "final_length": None,
+            "iterations": 0, "vertices": 0, "elapsed_s": budget, "setup_s": 0.0, "improvements": [], "crashed": True}
+
+
 def compare(exe: Path, p: Problem, config_list: list[str], budget: float, seeds: int) -> Runs:
-    lines = run_bench(exe, "compare", **p.options, planners=config_list, seeds=seeds,
-                      first_limit=FIRST_SOLUTION_LIMIT, budget=budget)
-    runs = [r for r in lines if r["kind"] == "run"]
+    def bench(planners: list[str], first_seed: int = 1, count: int = seeds) -> list[dict[str, Any]]:
+        return run_bench(exe, "compare", **p.options, planners=planners, seeds=count, first_seed=first_seed,
+                         first_limit=FIRST_SOLUTION_LIMIT, budget=budget)
+
+    apart = [c for c in config_list if c.split("@")[0] in CRASH_PRONE]
+    together = [c for c in config_list if c not in apart]
+    lines = bench(together) if together else []
+    problem = lines[0] if lines else None
+    for config in apart:
+        for seed in range(1, seeds + 1):
+            try:
+                own = bench([config], seed, 1)
+            except RuntimeError as e:
+                if "failed (-6)" not in str(e):  # SIGABRT: the assertion; anything else is a real error
+                    raise
+                own = [crashed_run(config, p.name, seed, budget)]
+            problem = problem or next((line for line in own if line["kind"] == "problem"), None)
+            lines += [line for line in own if line["kind"] == "run"]
+    if problem is None:
+        problem = run_bench(exe, "compare", **p.options, planners=["gridnav-rrt"], seeds=1)[0]
+    lines = [problem] + [line for line in lines if line["kind"] == "run"]
+    runs = lines[1:]
     invalid = [r for r in runs if r["solved"] and not r["path_valid"]]
     if invalid:
         raise RuntimeError(f"{len(invalid)} paths fail gridnav's exact check: {invalid[0]}")
@@ -686,6 +720,13 @@ def planning(ctx: Context) -> Section:
     total_planner_s = sum(seconds.values())
     capped = sum(r.get("capped", False) for pr in results for r in all_runs(pr))
     ait_runs = sum(r["planner"] == "ompl-aitstar" for pr in results for r in all_runs(pr))
+    crashes: dict[str, int] = {}
+    for pr in results:
+        for r in all_runs(pr):
+            if r.get("crashed"):
+                crashes[pr.p.name] = crashes.get(pr.p.name, 0) + 1
+    crash_note = ("it did in " + ", ".join(f"{n} runs on {name}" for name, n in crashes.items())
+                  + " (of its runs there), which count as failures (no path)" if crashes else "it did not in this run")
     cost_rows = [[name, f"{counts[name]:,}", format_number(seconds[name], 3)] for name in seconds]
     md = f"""## Planning
 
@@ -701,7 +742,9 @@ radius of the goal point, with a free edge to it; the path ends at the goal poin
 all; the BIT* family samples the goal point itself. Every returned path passed gridnav's directed exact
 check, none beat the optimum, and every anytime trace ends at the path returned (AIT* sometimes returns
 one of its exact solutions a little longer than the best it had reported: its trace is then capped at
-the returned length, in {capped} of its {ait_runs} runs).
+the returned length, in {capped} of its {ait_runs} runs). AIT* runs in a process of its own, one per
+seed, because OMPL 1.5.2's AIT* can abort on an internal assertion
+(`performForwardSearchIteration`): {crash_note}.
 
 **The sweep.** A steer distance that suits one planner handicaps another, so each planner's setting
 is swept on every problem: the steer distance (OMPL's `setRange`) at {", ".join(f"{f:g}" for f in FRACTIONS)}

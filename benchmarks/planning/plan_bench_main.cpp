@@ -59,6 +59,10 @@ struct CompareOptions {
     ProblemOptions problem;
     std::vector<std::string> planners;  // PLANNER or PLANNER@VALUE
     int seeds = 30;
+    // Seeds first_seed .. first_seed + seeds - 1, and OMPL's process-wide generator seeded from
+    // first_seed too: a driver can run one seed per process (for a planner that may abort) and still
+    // get the runs a single process would give different seeds.
+    int first_seed = 1;
     RunLimits limits;
 };
 
@@ -143,12 +147,13 @@ void print_problem(const BenchProblem& p) {
 }
 
 int compare(const CompareOptions& o) {
+    ompl::RNG::setSeed(kOmplSeed + static_cast<std::uint_fast32_t>(o.first_seed - 1));
     const BenchProblem p = problem_from(o.problem);
     std::vector<PlannerConfig> planners;
     for (const std::string& text : o.planners) planners.push_back(planner_config_from_text(text));
     print_problem(p);
     const PlannerRunner runner(p);
-    for (int seed = 1; seed <= o.seeds; ++seed) {
+    for (int seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
         for (std::size_t k = 0; k < planners.size(); ++k) {
             const PlannerConfig& planner = planners[(k + static_cast<std::size_t>(seed)) % planners.size()];
             const PlannerRun r = runner.run(planner, static_cast<std::uint64_t>(seed), o.limits);
@@ -234,7 +239,6 @@ int scaling(const ScalingOptions& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    ompl::RNG::setSeed(kOmplSeed);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);  // planners INFORM about every solve
     CLI::App app{"The planning benchmarks of `make bench`: gridnav's planners beside OMPL's.", "gridnav_plan_bench"};
     bench_cli::configure(app);
@@ -249,7 +253,9 @@ int main(int argc, char** argv) {
         ->required()
         ->delimiter(',')
         ->check(bench_cli::accepted_by(planner_config_from_text, "PLANNER[@VALUE]"));
-    compare_command->add_option("--seeds", compare_options.seeds, "seeds 1..N")->check(bench_cli::kPositive);
+    compare_command->add_option("--seeds", compare_options.seeds, "seeds per planner")->check(bench_cli::kPositive);
+    compare_command->add_option("--first-seed", compare_options.first_seed, "the first seed (and OMPL's generator's)")
+        ->check(bench_cli::kPositive);
     compare_command->add_option("--first-limit", compare_options.limits.first_solution_limit_s,
                                 "seconds before a planner that stops at its first solution fails")
         ->check(bench_cli::kPositive);
@@ -283,6 +289,7 @@ int main(int argc, char** argv) {
 
     return bench_cli::parse_and_run(app, argc, argv, [&] {
         if (compare_command->parsed()) return compare(compare_options);
+        ompl::RNG::setSeed(kOmplSeed);
         if (optimum_command->parsed()) return optimum(optimum_options);
         if (nearest_command->parsed()) return nearest(nearest_options);
         if (scaling_command->parsed()) return scaling(scaling_options);
