@@ -16,7 +16,7 @@ import matplotlib
 from jinja2 import Environment, PackageLoader, StrictUndefined
 
 from gridnav.io.atomic import atomic_write
-from gridnav.report import (planning_section, task1_data_structure, task2_ray_casting, task3_tenth_measurement,
+from gridnav.report import (beyond, planning_section, task1_data_structure, task2_ray_casting, task3_tenth_measurement,
                             task4_complexity)
 from gridnav.report.benchmark_record import BenchmarkRecord
 from gridnav.report.budgets import budgets
@@ -26,7 +26,7 @@ from gridnav.report.tables import number
 
 # The sections in the assignment's order; each module has TITLE, TEMPLATE, STEPS and build(ctx).
 SECTIONS: tuple[ModuleType, ...] = (task1_data_structure, task2_ray_casting, task3_tenth_measurement, task4_complexity,
-                                     planning_section)
+                                     planning_section, beyond)
 REPORT_TITLE = "gridnav: the robot-navigation assignment, answered from gridnav's own runs"
 
 

@@ -29,6 +29,7 @@ class ReportContext:
     carmen_log: Path
     scenario: Scenario = field(default_factory=load_scenario)
     figures: list[Path] = field(default_factory=list)
+    shared: dict = field(default_factory=dict)  # what a section hands a later one (the Intel map)
     _bar: tqdm | None = None
 
     @functools.cached_property

@@ -143,7 +143,12 @@ def carmen_workload(ctx: ReportContext) -> tuple[Workload, str]:
     inserter.insert_scans(full, origins, angles, ranges, config.max_range)
     fig = probability_map_figure(full.log_odds, geometry, f"The Intel Research Lab log, {len(origins)} scans at "
                                  f"{config.resolution * 100:g} cm ({config.mode}, OctoMap's sensor model)", poses)
-    return workload, ctx.save(fig, "task1_intel_map.png")
+    name = ctx.save(fig, "intel_map.png")
+    ctx.shared["intel_map"] = name
+    ctx.shared["intel_facts"] = {"scans": len(origins), "known": int((full.log_odds != 0).sum()),
+                                 "occupied": int((full.log_odds > 0).sum()), "resolution": config.resolution,
+                                 "max_range": config.max_range, "cells": geometry.width * geometry.height}
+    return workload, name
 
 
 def _scans(ctx: ReportContext, config: CarmenMappingConfig):

@@ -49,7 +49,7 @@ def build(ctx: ReportContext) -> dict:
     fig = Figure(figsize=(15.5, 5.6), dpi=110, layout="constrained")
     axes = fig.subplots(1, 3)
     ends = run.beam_ends()[-1]
-    for ax, values, title in ((axes[0], before, f"before: after step {run.steps[-2]}"),
+    for ax, values, title in ((axes[0], before, f"before: after step {run.steps[-2]} (red: where scan {run.steps[-1]} will go)"),
                               (axes[1], after, f"after: step {run.steps[-1]} from ({x:g}, {y:g}) heading {heading:g}°")):
         plot_log_odds(ax, values, run.geometry)
         plot_outlines(ax, run.obstacle_boxes)
