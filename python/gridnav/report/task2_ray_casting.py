@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.colors import ListedColormap
 from matplotlib.patches import Rectangle
 
 from gridnav import _core
@@ -96,15 +97,19 @@ def traversal(ctx: ReportContext) -> dict:
 def _draw_walk(ax, geometry, origin, direction, cells, entries, hit_last: bool, close_up: bool) -> None:
     ox, oy = geometry.origin
     res = geometry.resolution
-    for k, (ix, iy) in enumerate(cells):  # the handful of cells drawn, each a patch with its own colour
-        last = hit_last and k == len(cells) - 1
-        ax.add_patch(Rectangle((ox + ix * res, oy + iy * res), res, res, facecolor="black" if last else "#9ecae1",
-                               edgecolor="#08519c", linewidth=1.0, zorder=1))
-    x0, x1 = ox + cells[:, 0].min() * res - res, ox + (cells[:, 0].max() + 2) * res
-    y0, y1 = oy + cells[:, 1].min() * res - res, oy + (cells[:, 1].max() + 2) * res
+    # The cells as one image of the window around them: 0 not visited, 1 visited (freed), 2 the hit.
+    wx0, wy0 = cells[:, 0].min() - 1, cells[:, 1].min() - 1
+    window = np.zeros((cells[:, 1].max() - wy0 + 2, cells[:, 0].max() - wx0 + 2), dtype=np.int8)
+    window[cells[:, 1] - wy0, cells[:, 0] - wx0] = 1
+    if hit_last:
+        window[cells[-1, 1] - wy0, cells[-1, 0] - wx0] = 2
+    x0, y0 = ox + wx0 * res, oy + wy0 * res
+    x1, y1 = x0 + window.shape[1] * res, y0 + window.shape[0] * res
+    ax.imshow(window, cmap=ListedColormap(["white", "#9ecae1", "black"]), vmin=0, vmax=2, extent=(x0, x1, y1, y0),
+              origin="upper", interpolation="nearest", zorder=1)
     ax.set_xticks(np.arange(x0, x1 + res / 2, res), minor=True)
     ax.set_yticks(np.arange(y0, y1 + res / 2, res), minor=True)
-    ax.grid(True, which="minor", color="0.85", linewidth=0.5)
+    ax.grid(True, which="minor", color="#3182bd", linewidth=0.4, alpha=0.6)
     d = np.asarray(direction)
     end = np.asarray(origin) + d * entries[-1] + d * (res if not hit_last else 0.0)
     points = np.asarray(origin) + entries[:, None] * d

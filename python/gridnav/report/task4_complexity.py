@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.figure import Figure
+from matplotlib.ticker import NullFormatter
 
 from gridnav import _core
 from gridnav.report.context import ReportContext
@@ -147,6 +148,8 @@ def scaling_figure(ctx: ReportContext, beams: dict, ranges: dict) -> str:
                       label=f"{mode}: slope {slope:.2f}")
         reference = result["times"]["per-beam"][-1] * 1e6 * x / x[-1]
         ax.loglog(x, reference, ":", color="k", label="slope 1 (linear)")
+        ax.xaxis.set_minor_formatter(NullFormatter())  # the sweep's own values label the axis
+        ax.set_xticks(x, [f"{v:.4g}" for v in x])
         ax.set_xlabel(xlabel)
         ax.set_ylabel("time per scan (µs)")
         ax.grid(True, which="both", alpha=0.3)
