@@ -20,7 +20,7 @@ from gridnav.viz.map_figures import grid_extent
 
 TITLE = "Beyond the assignment"
 TEMPLATE = "beyond.md.j2"
-STEPS = 6
+STEPS = 5
 # The landing-zone sensor: likelihoods of a bright reading for a safe and an unsafe zone, for which one
 # bright reading turns an even prior into 2/3.
 BRIGHT_IF_SAFE, BRIGHT_IF_UNSAFE = 0.6, 0.3
@@ -41,7 +41,6 @@ def build(ctx: ReportContext) -> dict:
     ctx.step("clamping")
     data["real_map"] = ctx.shared.get("intel_map")
     data["real_map_facts"] = ctx.shared.get("intel_facts")
-    ctx.step()
     return data
 
 
@@ -198,7 +197,6 @@ def clamping(ctx: ReportContext) -> dict:
     table = Table(["clamping", "bounds (log-odds)", f"log-odds after {CLAMP_HITS} hits (-)",
                    "misses until p < 0.5 (count)"], digits=4)
     geometry = _core.GridGeometry(4, 1, 1.0, (0.0, 0.0))
-    rows = {}
     for name, lo, hi in (("the canonical scenario's", m.clamp_min, m.clamp_max),
                          ("OctoMap's (p in [0.12, 0.97])", OCTOMAP_SENSOR_MODEL.clamp_min, OCTOMAP_SENSOR_MODEL.clamp_max)):
         grid = _core.LogOddsGrid(geometry, 0.0, lo, hi)
@@ -209,6 +207,5 @@ def clamping(ctx: ReportContext) -> dict:
         while grid.get_log_odds(1, 0) >= 0 and misses < 1000:  # one miss a scan, a few dozen at most
             _core.insert_scan(grid, model, (0.5, 0.5), [0.0], [2.0], 3.0)
             misses += 1
-        rows[name] = misses
         table.add(name, f"[{lo:.4g}, {hi:.4g}]", after_hits, misses)
     return {"clamp_table": table.markdown(), "clamp_hits": CLAMP_HITS}

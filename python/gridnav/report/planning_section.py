@@ -16,7 +16,7 @@ from gridnav.report.tables import Table
 
 TITLE = "Planning"
 TEMPLATE = "planning.md.j2"
-STEPS = 7
+STEPS = 5
 PICTURED = ("rrt", "rrt-connect", "informed-rrt-star")
 OVER_SEEDS = ("rrt", "rrt-connect", "rrt-star", "informed-rrt-star")
 GOAL_BIASES = (0.0, 0.05, 0.2, 0.5)
@@ -37,16 +37,14 @@ def build(ctx: ReportContext) -> dict:
     ctx.step("convergence")
     data.update(over_seeds(ctx, optimum))
     ctx.step("seeds")
-    data.update(bias_and_steer(ctx, optimum))
+    data.update(bias_and_steer(ctx))
     ctx.step("goal bias and steer")
-    data.update(nearest_neighbours(ctx, optimum))
+    data.update(nearest_neighbours(ctx))
     ctx.step("nearest neighbours")
     data["quoted_from"] = ctx.benchmark.provenance("planning")
     data["quoted"] = {k: ctx.benchmark.value("planning", "canonical", k) for k in
                       ("rrt_star_gap_0.1s", "rrt_star_gap_1s", "ompl_rrtstar_gap_0.1s", "ompl_rrtstar_gap_1s")}
     data["quoted_available"] = all(v is not None for v in data["quoted"].values())
-    ctx.step()
-    ctx.step()
     return data
 
 
@@ -133,7 +131,7 @@ def over_seeds(ctx: ReportContext, optimum: float) -> dict:
     return {"seeds_table": table.markdown(), "seeds": seeds, "anytime_limit": limit}
 
 
-def bias_and_steer(ctx: ReportContext, optimum: float) -> dict:
+def bias_and_steer(ctx: ReportContext) -> dict:
     seeds = ctx.budgets.sweep_seeds
     spec = ctx.scenario.planning
     bias = Table(["goal bias", "goal bias (-)", "success (%)", "median samples to the first solution (count)",
@@ -154,7 +152,7 @@ def bias_and_steer(ctx: ReportContext, optimum: float) -> dict:
     return {"bias_table": bias.markdown(), "steer_table": steer.markdown(), "sweep_seeds": seeds}
 
 
-def nearest_neighbours(ctx: ReportContext, optimum: float) -> dict:
+def nearest_neighbours(ctx: ReportContext) -> dict:
     spec = ctx.scenario.planning
     n = ctx.budgets.nearest_iterations
     table = Table(["structure", "run time (s)", "time per sample (µs)", "path length (cells)", "tree vertices (count)"])

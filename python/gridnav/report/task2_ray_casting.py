@@ -20,7 +20,7 @@ from gridnav.viz.map_figures import steps_montage, zoom_box
 
 TITLE = "Task 2: ray casting"
 TEMPLATE = "task2_ray_casting.md.j2"
-STEPS = 5
+STEPS = 4
 # The beam drawn cell by cell: step 1's beam 15° to the right of the heading, which hits the
 # obstacle's left face obliquely, so that its walk has both x and y steps.
 TRAVERSAL_STEP = 0
@@ -43,7 +43,6 @@ def build(ctx: ReportContext) -> dict:
     ctx.step("directions")
     data.update(tiled_layout(ctx))
     ctx.step("tiled layout")
-    ctx.step()
     return data
 
 
