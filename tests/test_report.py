@@ -3,6 +3,7 @@ numbers of its tables are finite and carry their units."""
 
 import math
 import re
+from pathlib import Path
 
 import pytest
 
@@ -10,12 +11,14 @@ from gridnav.cli import main
 from gridnav.report.builder import SECTIONS
 
 PNG = b"\x89PNG\r\n\x1a\n"
+REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     out = tmp_path_factory.mktemp("report")
-    assert main(["report", "--out", str(out), "--quick"]) == 0
+    assert main(["report", "--out", str(out), "--quick", "--benchmark", str(REPO / "docs" / "performance.json"),
+                 "--carmen-log", str(REPO / "data" / "carmen" / "intel-corrected.log.gz")]) == 0
     return out
 
 

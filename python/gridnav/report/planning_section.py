@@ -136,8 +136,10 @@ def bias_and_steer(ctx: ReportContext) -> dict:
     spec = ctx.scenario.planning
     bias = Table(["goal bias", "goal bias (-)", "success (%)", "median samples to the first solution (count)",
                   "median time to the first solution (ms)", "median length (cells)"])
+    samples = []
     for value in GOAL_BIASES:
         s = _runs(ctx, seeds, planner="rrt", goal_bias=value)
+        samples.append(s["first_samples"])
         bias.add(f"{value:g}{' (default)' if value == spec.goal_bias else ''}", value, 100 * s["success"],
                  s["first_samples"], s["first_ms"], s["length"])
     steer = Table(["steer distance", "steer distance (cells)", "success (%)",
@@ -149,7 +151,8 @@ def bias_and_steer(ctx: ReportContext) -> dict:
                      time_limit=ctx.budgets.anytime_time_limit)
         steer.add(f"{value:g}{' (default)' if value == spec.step else ''}", value, 100 * s["success"],
                   s["first_samples"], s["first_ms"], s["length"], star["length"])
-    return {"bias_table": bias.markdown(), "steer_table": steer.markdown(), "sweep_seeds": seeds}
+    return {"bias_table": bias.markdown(), "steer_table": steer.markdown(), "sweep_seeds": seeds,
+            "bias_samples": samples, "biases": GOAL_BIASES}
 
 
 def nearest_neighbours(ctx: ReportContext) -> dict:
