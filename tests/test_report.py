@@ -40,6 +40,15 @@ def test_every_section_in_order(report):
     assert headings == [s.TITLE for s in SECTIONS]
 
 
+def test_every_section_has_a_figure_and_a_table(report):
+    sections = re.split(r"^## ", (report / "report.md").read_text(), flags=re.M)[1:]
+    assert len(sections) == len(SECTIONS)
+    for section in sections:
+        title = section.splitlines()[0]
+        assert re.search(r"^!\[", section, flags=re.M), f"{title}: no figure"
+        assert re.search(r"^\|", section, flags=re.M), f"{title}: no table"
+
+
 def test_every_figure_is_a_png_the_markdown_shows(report):
     text = (report / "report.md").read_text()
     shown = re.findall(r"^!\[[^\]]+\]\(([^)]+)\)$", text, flags=re.M)

@@ -16,6 +16,7 @@ import tracemalloc
 from dataclasses import dataclass
 
 import numpy as np
+from matplotlib.figure import Figure
 
 from gridnav import _core
 from gridnav.config import CarmenMappingConfig
@@ -63,6 +64,7 @@ def build(ctx: ReportContext) -> dict:
     tables = {w.name: compare(ctx, w) for w in (canonical, log)}
     metrics = {w.name: tables[w.name][1] for w in (canonical, log)}
     ctx.step("structures timed")
+    figure = structures_figure(ctx, metrics, canonical.name, log.name)
     b = ctx.benchmark
     data = {
         "canonical": tables[canonical.name][0], "log": tables[log.name][0],
@@ -77,10 +79,31 @@ def build(ctx: ReportContext) -> dict:
         "gridnav_log_seconds": b.value("real_log", "intel", "octomap", "per_scan", "seconds"),
         "octomap_ratio": b.value("real_log", "intel", "octomap", "per_scan_vs_octomap_cloud"),
         "octomap_ratio_50": b.value("mapping", "range_50", "per_scan_vs_octomap"),
-        "real_map": real_map,
+        "real_map": real_map, "figure": figure,
     }
     ctx.step("figure")
     return data
+
+
+def structures_figure(ctx: ReportContext, metrics: dict, *names: str) -> str:
+    """Memory and time per cell update of each structure, both workloads side by side (log scales)."""
+    fig = Figure(figsize=(12, 4.4), dpi=120, layout="constrained")
+    labels = [bar[0] for bar in metrics[names[0]]["bars"]]
+    y = np.arange(len(labels))
+    for ax, column, xlabel in zip(fig.subplots(1, 2), (1, 2), ("memory (MB, log scale)",
+                                                               "time per cell update (ns, log scale)")):
+        for k, (name, colour) in enumerate(zip(names, ("tab:blue", "tab:orange"))):
+            values = [bar[column] for bar in metrics[name]["bars"]]
+            ax.barh(y + (k - 0.5) * 0.38, values, height=0.38, color=colour, label=name)
+        ax.set_yticks(y, labels)
+        ax.invert_yaxis()
+        ax.set_xscale("log")
+        ax.set_xlabel(xlabel)
+        ax.grid(True, axis="x", which="both", alpha=0.3)
+        ax.legend(fontsize=8, loc="upper right")
+    fig.suptitle("The structures on the same updates (measured now; the core's time includes casting the rays, the "
+                 "others only apply the updates)")
+    return ctx.save(fig, "task1_structures.png")
 
 
 def _updates_of(before: np.ndarray, after: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -181,7 +204,8 @@ def compare(ctx: ReportContext, w: Workload) -> tuple[str, dict]:
     query = best_time(lambda: view[qy, qx].sum(), repeats) / n * 1e9
     table.add("dense float32 grid, gridnav's core (C++; the time includes casting the rays)",
               (grid.memory_bytes + scratch) / 1e6, seconds * 1e3, seconds / w.updates * 1e9, query, 0.0)
-    metrics = {"core_ns": seconds / w.updates * 1e9, "core_mb": grid.memory_bytes / 1e6}
+    metrics = {"core_ns": seconds / w.updates * 1e9, "core_mb": grid.memory_bytes / 1e6,
+               "bars": [("float32, core", (grid.memory_bytes + scratch) / 1e6, seconds / w.updates * 1e9)]}
 
     flat = np.zeros(cells, dtype=np.float32)
 
@@ -190,12 +214,15 @@ def compare(ctx: ReportContext, w: Workload) -> tuple[str, dict]:
             flat[k] = np.clip(flat[k] + d, lo, hi)
     seconds = best_time(numpy_float32, repeats, setup=lambda: flat.fill(0.0))
     metrics["numpy_ns"] = seconds / w.updates * 1e9
+    metrics["bars"].append(("float32, numpy", flat.nbytes / 1e6, seconds / w.updates * 1e9))
     table.add("dense float32 grid, numpy", flat.nbytes / 1e6, seconds * 1e3, seconds / w.updates * 1e9,
               best_time(lambda: flat[queries].sum(), repeats) / n * 1e9, float(np.abs(flat - reference).max()))
 
     coarse_seconds, coarse_scratch, coarse = _core_grid(w, w.coarse)
     table.add(f"coarser float32 grid ({w.coarse.resolution:g} per cell), core", (coarse.memory_bytes + coarse_scratch)
               / 1e6, coarse_seconds * 1e3, coarse_seconds / w.updates * 1e9, "as the grid", "a cell is 4 cells")
+    metrics["bars"].append(("coarser float32, core", (coarse.memory_bytes + coarse_scratch) / 1e6,
+                            coarse_seconds / w.updates * 1e9))
 
     step_occ, step_free = (int(round(v * LUT_SCALE)) for v in (w.model.l_occ, w.model.l_free))
     values = np.arange(-32768, 32768, dtype=np.int32)
@@ -212,6 +239,8 @@ def compare(ctx: ReportContext, w: Workload) -> tuple[str, dict]:
     seconds = best_time(lookup_tables, repeats, setup=lambda: quantised.fill(0))
     error = float(np.abs(quantised / LUT_SCALE - reference).max())
     metrics.update(lut_ns=seconds / w.updates * 1e9, lut_error=error)
+    metrics["bars"].append(("int16 + tables, numpy", (quantised.nbytes + hit_table.nbytes + miss_table.nbytes) / 1e6,
+                            seconds / w.updates * 1e9))
     table.add(f"dense int16 grid + lookup tables (1/{LUT_SCALE} steps), numpy",
               (quantised.nbytes + hit_table.nbytes + miss_table.nbytes) / 1e6, seconds * 1e3,
               seconds / w.updates * 1e9, best_time(lambda: quantised[queries].sum(), repeats) / n * 1e9, error)
@@ -237,6 +266,7 @@ def compare(ctx: ReportContext, w: Workload) -> tuple[str, dict]:
     dense[np.fromiter(store.keys(), np.int64, len(store))] = np.fromiter(store.values(), np.float64, len(store))
     table.add(f"Python dict of cells ({len(store):,} cells known)", peak / 1e6, seconds * 1e3,
               seconds / w.updates * 1e9, query, float(np.abs(dense - reference).max()))
+    metrics["bars"].append(("Python dict", peak / 1e6, seconds / w.updates * 1e9))
     metrics.update(dict_ns=seconds / w.updates * 1e9, dict_mb=peak / 1e6, dict_cells=len(store),
                    dict_bytes_per_cell=peak / max(1, len(store)), known_share=len(store) / cells)
     return table.markdown(), metrics
