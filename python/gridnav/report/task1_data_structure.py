@@ -245,28 +245,29 @@ def compare(ctx: ReportContext, w: Workload) -> tuple[str, dict]:
               (quantised.nbytes + hit_table.nbytes + miss_table.nbytes) / 1e6, seconds * 1e3,
               seconds / w.updates * 1e9, best_time(lambda: quantised[queries].sum(), repeats) / n * 1e9, error)
 
-    key_lists = [k.tolist() for k in w.keys]
-    delta_lists = [d.tolist() for d in w.deltas]
-
     def python_dict(cells_map: dict) -> dict:
         get = cells_map.get
-        for k, d in zip(key_lists, delta_lists):  # per scan; the cells go through map/zip in C
+        for keys, changes in zip(w.keys, w.deltas):  # per scan; the cells go through map/zip in C
+            # Each scan's arrays become Python lists here, not up front: a whole log's updates as Python
+            # objects would take far more memory than the dict itself (the conversion is ~5 % of the time).
+            k, d = keys.tolist(), changes.tolist()
             sums = map(operator.add, map(get, k, itertools.repeat(0.0)), d)
             cells_map.update(zip(k, map(max, itertools.repeat(lo), map(min, itertools.repeat(hi), sums))))
         return cells_map
     store: dict = {}
     seconds = best_time(lambda: python_dict(store), repeats, setup=store.clear)
     tracemalloc.start()
-    python_dict({})
-    _, peak = tracemalloc.get_traced_memory()
+    kept = python_dict({})
+    held, _ = tracemalloc.get_traced_memory()  # what is still allocated: the dict, its keys and values
     tracemalloc.stop()
+    del kept
     query_list = queries.tolist()
     query = best_time(lambda: list(map(store.get, query_list)), repeats) / n * 1e9
     dense = np.zeros(cells)
     dense[np.fromiter(store.keys(), np.int64, len(store))] = np.fromiter(store.values(), np.float64, len(store))
-    table.add(f"Python dict of cells ({len(store):,} cells known)", peak / 1e6, seconds * 1e3,
+    table.add(f"Python dict of cells ({len(store):,} cells known)", held / 1e6, seconds * 1e3,
               seconds / w.updates * 1e9, query, float(np.abs(dense - reference).max()))
-    metrics["bars"].append(("Python dict", peak / 1e6, seconds / w.updates * 1e9))
-    metrics.update(dict_ns=seconds / w.updates * 1e9, dict_mb=peak / 1e6, dict_cells=len(store),
-                   dict_bytes_per_cell=peak / max(1, len(store)), known_share=len(store) / cells)
+    metrics["bars"].append(("Python dict", held / 1e6, seconds / w.updates * 1e9))
+    metrics.update(dict_ns=seconds / w.updates * 1e9, dict_mb=held / 1e6, dict_cells=len(store),
+                   dict_bytes_per_cell=held / max(1, len(store)), known_share=len(store) / cells)
     return table.markdown(), metrics
