@@ -34,7 +34,10 @@ SEED = 20261215
 
 def build(ctx: ReportContext) -> dict:
     run = ctx.canonical_run
-    data: dict = {"mode": run.mode, "steps": len(run.steps)}
+    model = ctx.scenario.sensor_model
+    data: dict = {"mode": run.mode, "steps": len(run.steps),
+                  "p_one_miss": _core.log_odds_to_probability(model.prior_log_odds + model.l_free),
+                  "p_one_hit": _core.log_odds_to_probability(model.prior_log_odds + model.l_occ)}
     data["montage"] = montage(ctx)
     ctx.step("montage")
     data.update(traversal(ctx))
