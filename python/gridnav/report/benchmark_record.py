@@ -35,6 +35,15 @@ class BenchmarkRecord:
             node = node[key]
         return float(node) if isinstance(node, (int, float)) and not isinstance(node, bool) else None
 
+    def text(self, *keys: str) -> str | None:
+        """The string at data[k0][k1]..., None when the record has none."""
+        node: Any = self.data
+        for key in keys:
+            if not isinstance(node, dict) or key not in node:
+                return None
+            node = node[key]
+        return node if isinstance(node, str) else None
+
     def provenance(self, section: str | None = None) -> str:
         """'make bench, 2026-12-14, on <machine>': the run of ``section`` when the record names one
         (sections are re-run on their own), else the whole run's."""

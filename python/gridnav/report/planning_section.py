@@ -42,9 +42,14 @@ def build(ctx: ReportContext) -> dict:
     data.update(nearest_neighbours(ctx))
     ctx.step("nearest neighbours")
     data["quoted_from"] = ctx.benchmark.provenance("planning")
-    data["quoted"] = {k: ctx.benchmark.value("planning", "canonical", k) for k in
-                      ("rrt_star_gap_0.1s", "rrt_star_gap_1s", "ompl_rrtstar_gap_0.1s", "ompl_rrtstar_gap_1s")}
-    data["quoted_available"] = all(v is not None for v in data["quoted"].values())
+    # The benchmark's best-against-best comparison: each side's best anytime planner at its best setting.
+    fair = ("planning", "fair", "anytime", "canonical")
+    data["quoted"] = {budget: {"gridnav_gap": ctx.benchmark.value(*fair, budget, "gridnav_gap"),
+                               "gridnav_planner": ctx.benchmark.text(*fair, budget, "gridnav_planner"),
+                               "ompl_gap": ctx.benchmark.value(*fair, budget, "ompl_gap"),
+                               "ompl_planner": ctx.benchmark.text(*fair, budget, "ompl_planner")}
+                      for budget in ("0.1s", "1s")}
+    data["quoted_available"] = all(v is not None for q in data["quoted"].values() for v in q.values())
     return data
 
 
