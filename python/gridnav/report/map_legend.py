@@ -33,5 +33,8 @@ def map_legend_handles(beams: int, step_deg: float, max_range: float) -> list:
 
 
 def add_map_legend(fig: Figure, beams: int, step_deg: float, max_range: float) -> None:
-    fig.legend(handles=map_legend_handles(beams, step_deg, max_range), loc="outside lower center", ncols=4,
-               fontsize=9, frameon=False)
+    handles = map_legend_handles(beams, step_deg, max_range)
+    try:  # below the panels, in the constrained layout's own space (matplotlib >= 3.7)
+        fig.legend(handles=handles, loc="outside lower center", ncols=4, fontsize=9, frameon=False)
+    except ValueError:  # older matplotlib: at the bottom edge, over the figure's margin
+        fig.legend(handles=handles, loc="lower center", ncols=4, fontsize=9, frameon=False)
