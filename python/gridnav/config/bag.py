@@ -35,10 +35,7 @@ from typing import Literal, get_args
 
 from pydantic import Field
 
-from gridnav.config.carmen import OCTOMAP_SENSOR_MODEL
-from gridnav.config.choices import InsertModeName
-from gridnav.config.planner_settings import StrictModel
-from gridnav.config.scenario import SensorModelConfig
+from gridnav.config.carmen import LaserMappingConfig
 
 PoseSourceName = Literal["auto", "odometry", "tf"]
 POSE_SOURCES: tuple[str, ...] = get_args(PoseSourceName)
@@ -48,7 +45,7 @@ BAG_OPTIONS = ("scan_topic", "odom_topic", "tf_topic", "tf_static_topic", "poses
                "max_range", "mode", "margin", "batch_size")
 
 
-class BagMappingConfig(StrictModel):
+class BagMappingConfig(LaserMappingConfig):
     """How a ROS bag is mapped; see the module's docstring for the poses, misses and skipped beams."""
 
     scan_topic: str = Field("/scan", min_length=1, description="the sensor_msgs/LaserScan topic")
@@ -63,18 +60,6 @@ class BagMappingConfig(StrictModel):
         "base_link", min_length=1,
         description="the robot's frame: the child_frame_id of the poses read from tf (and of odometry that leaves "
                     "its child_frame_id empty)")
-    resolution: float = Field(0.05, gt=0, description="cell side in metres")
-    max_range: float = Field(
-        30.0, gt=0, description="readings above this many metres (or the scan's range_max) are misses: free space "
-                                "up to it, no hit")
-    mode: InsertModeName = Field(
-        "per-scan", description="per-scan: each cell once per scan, occupied wins (OctoMap's insertPointCloud); "
-                                "per-beam: each beam in turn (insertRay)")
-    margin: float = Field(
-        1.0, ge=0, description="metres of grid beyond max_range around the laser positions' bounding box")
-    batch_size: int = Field(256, ge=1, description="scans per call to the core (memory: one batch)")
-    sensor_model: SensorModelConfig = Field(
-        OCTOMAP_SENSOR_MODEL, description="the inverse sensor model and clamping (default: OctoMap's)")
 
 
 __all__ = ["BAG_OPTIONS", "BagMappingConfig", "POSE_SOURCES", "PoseSourceName"]

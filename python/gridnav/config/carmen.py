@@ -56,24 +56,30 @@ OCTOMAP_SENSOR_MODEL = SensorModelConfig(l_occ=logit(0.7), l_free=logit(0.4), cl
 CARMEN_OPTIONS = ("resolution", "max_range", "no_return", "mode", "margin", "batch_size", "skip_bad_lines")
 
 
-class CarmenMappingConfig(StrictModel):
-    """How a CARMEN log is mapped; see the module's docstring for misses and the sensor model."""
+class LaserMappingConfig(StrictModel):
+    """What every laser log or bag is mapped with: the grid, the misses, the update rule, the batches
+    and the sensor model. CarmenMappingConfig and BagMappingConfig add what their format needs."""
 
     resolution: float = Field(0.05, gt=0, description="cell side in metres")
     max_range: float = Field(
         30.0, gt=0, description="readings above this many metres are misses: free space up to it, no hit")
-    no_return: float = Field(
-        50.0, gt=0, description="readings at or above this many metres are the laser's no-return value: misses")
     mode: InsertModeName = Field(
         "per-scan", description="per-scan: each cell once per scan, occupied wins (OctoMap's insertPointCloud); "
                                 "per-beam: each beam in turn (insertRay)")
     margin: float = Field(
         1.0, ge=0, description="metres of grid beyond max_range around the poses' bounding box")
     batch_size: int = Field(256, ge=1, description="scans per call to the core (memory: one batch)")
-    skip_bad_lines: bool = Field(
-        False, description="skip the laser lines that cannot be read and count them, instead of stopping at the first")
     sensor_model: SensorModelConfig = Field(
         OCTOMAP_SENSOR_MODEL, description="the inverse sensor model and clamping (default: OctoMap's)")
 
 
-__all__ = ["CARMEN_OPTIONS", "CarmenMappingConfig", "OCTOMAP_SENSOR_MODEL", "logit"]
+class CarmenMappingConfig(LaserMappingConfig):
+    """How a CARMEN log is mapped; see the module's docstring for misses and the sensor model."""
+
+    no_return: float = Field(
+        50.0, gt=0, description="readings at or above this many metres are the laser's no-return value: misses")
+    skip_bad_lines: bool = Field(
+        False, description="skip the laser lines that cannot be read and count them, instead of stopping at the first")
+
+
+__all__ = ["CARMEN_OPTIONS", "CarmenMappingConfig", "LaserMappingConfig", "OCTOMAP_SENSOR_MODEL", "logit"]
