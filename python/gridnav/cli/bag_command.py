@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from gridnav.cli.carmen_command import ScanProgress
+from gridnav.cli.carmen_command import grid_summary, mapped_with_progress
 from gridnav.cli.common import add_schema_options, changes, option_name, say
 from gridnav.config.bag import BAG_OPTIONS, BagMappingConfig
 from gridnav.config.planner_settings import validated
@@ -34,20 +34,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def run(args: argparse.Namespace) -> int:
     config = validated(BagMappingConfig, changes(args, BAG_OPTIONS), "command line", option_name)
-    progress = ScanProgress()
-    progress.bar.set_description("gridnav: bag", refresh=False)
-    try:
-        result = map_ros_bag(args.bag, config, progress)
-    finally:
-        progress.close()
-    g = result.geometry
-    ox, oy = g.origin
+    result = mapped_with_progress(map_ros_bag, args.bag, config, "bag")
     say(f"bag: {args.bag}: {result.survey.summary()}")
     say(f"bag: {result.report.summary()}")
     say(f"bag: {result.report.scans_mapped} scans mapped in {result.elapsed_s:.2f} s ({config.mode}, max range "
-        f"{config.max_range:g} m) into {g.width} x {g.height} cells of {g.resolution:g} m in frame "
-        f"{result.survey.pose_frames[0]} ({g.width * g.resolution:.1f} x {g.height * g.resolution:.1f} m from "
-        f"({ox:.2f}, {oy:.2f}), {result.grid.memory_bytes / 1e6:.1f} MB)")
+        f"{config.max_range:g} m) into {grid_summary(result.grid, result.survey.pose_frames[0])}")
     write_map_files(result, args.out, result.title(), progress=lambda m: say(f"bag: {m}"))
     say(f"bag: files in {args.out}/")
     return 0

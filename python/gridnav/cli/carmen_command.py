@@ -49,20 +49,33 @@ class ScanProgress:
         self.bar.close()
 
 
-def run(args: argparse.Namespace) -> int:
-    config = validated(CarmenMappingConfig, changes(args, CARMEN_OPTIONS), "command line", option_name)
+def mapped_with_progress(map_source, source, config, label: str):
+    """``map_source(source, config, progress)`` with a progress bar named ``label``, closed however it ends."""
     progress = ScanProgress()
+    progress.bar.set_description(f"gridnav: {label}", refresh=False)
     try:
-        result = map_carmen_log(args.log, config, progress)
+        return map_source(source, config, progress)
     finally:
         progress.close()
-    g = result.geometry
+
+
+def grid_summary(grid, frame: str | None = None) -> str:
+    """'W x H cells of R m [in frame F] (X x Y m from (ox, oy), M MB)': where a mapped grid lies and
+    what it costs."""
+    g = grid.geometry
     ox, oy = g.origin
+    where = f" in frame {frame}" if frame else ""
+    return (f"{g.width} x {g.height} cells of {g.resolution:g} m{where} ({g.width * g.resolution:.1f} x "
+            f"{g.height * g.resolution:.1f} m from ({ox:.2f}, {oy:.2f}), {grid.memory_bytes / 1e6:.1f} MB)")
+
+
+def run(args: argparse.Namespace) -> int:
+    config = validated(CarmenMappingConfig, changes(args, CARMEN_OPTIONS), "command line", option_name)
+    result = mapped_with_progress(map_carmen_log, args.log, config, "carmen")
     say(f"carmen: {args.log}: {result.report.summary()}")
     say(f"carmen: {result.survey.scans} scans mapped in {result.elapsed_s:.2f} s ({config.mode}, max range "
-        f"{config.max_range:g} m, readings >= {config.no_return:g} m no-return misses) into {g.width} x {g.height} "
-        f"cells of {g.resolution:g} m ({g.width * g.resolution:.1f} x {g.height * g.resolution:.1f} m from "
-        f"({ox:.2f}, {oy:.2f}), {result.grid.memory_bytes / 1e6:.1f} MB)")
+        f"{config.max_range:g} m, readings >= {config.no_return:g} m no-return misses) into "
+        f"{grid_summary(result.grid)}")
     write_carmen_map_files(result, args.out, progress=lambda m: say(f"carmen: {m}"))
     say(f"carmen: files in {args.out}/")
     return 0
