@@ -18,8 +18,7 @@ from typing import Any
 from gridnav import _core
 from gridnav.config import PlannerSettings, PlanningConfig
 from gridnav.config.planner_settings import validated
-from gridnav.pipelines.planning import PlanningRun, RrtPlanner, reported_gamma
-from gridnav.pipelines.unknown_length import unknown_length
+from gridnav.pipelines.planning import PlanningRun, RrtPlanner, planning_run
 from gridnav.sources.world import check_point_free
 
 # The side, in world units, of the map PlannerSettings' distance defaults are designed for.
@@ -72,19 +71,7 @@ def run_map_planning(grid: _core.LogOddsGrid, spec: PlanningConfig, frame: str =
         result = planner.plan(spec.start, spec.goal)
     except ValueError as exc:
         raise ValueError(f"{where}planning on the map (unknown cells {spec.unknown}): {exc}") from None
-    return PlanningRun(
-        result=result,
-        occupied=occupancy.cells.copy(),
-        inflated=planner.planning_grid.cells.copy(),
-        spec=spec,
-        keep_running=planner.keep_running,
-        gamma=reported_gamma(spec.planner, result),
-        geometry=grid.geometry,
-        log_odds=grid.log_odds.copy(),
-        unknown_length=unknown_length(grid, result.path),
-        frame=frame,
-        map_file=map_file,
-    )
+    return planning_run(occupancy, planner, result, spec, grid, frame=frame, map_file=map_file)
 
 
 __all__ = ["CANONICAL_SIDE", "map_planning_spec", "run_map_planning", "scaled_distances"]

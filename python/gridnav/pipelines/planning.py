@@ -136,6 +136,13 @@ def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
         if spec.on == "map":
             raise ValueError(f"planning on the mapped grid (unknown cells {spec.unknown}): {exc}") from None
         raise
+    return planning_run(grid, planner, result, spec, mapped)
+
+
+def planning_run(grid: _core.OccupancyGrid, planner: RrtPlanner, result: _core.PlannerResult,
+                 spec: PlanningConfig, mapped: _core.LogOddsGrid | None = None, **source: Any) -> PlanningRun:
+    """What one planning call on ``grid`` gives; planned on a mapped grid, also its log-odds and the
+    length of the path through unknown cells. ``source``: frame and map_file of a map read from a file."""
     return PlanningRun(
         result=result,
         occupied=grid.cells.copy(),
@@ -146,6 +153,7 @@ def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
         geometry=grid.geometry,
         log_odds=None if mapped is None else mapped.log_odds.copy(),
         unknown_length=None if mapped is None else unknown_length(mapped, result.path),
+        **source,
     )
 
 
