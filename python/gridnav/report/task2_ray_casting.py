@@ -10,13 +10,12 @@ from matplotlib.colors import ListedColormap
 from matplotlib.patches import Rectangle
 
 from gridnav import _core
+from gridnav.io.mapping_files import steps_figure
 from gridnav.report.context import ReportContext
-from gridnav.report.map_legend import add_map_legend, add_probability_bar
 from gridnav.report.tables import Table
 from gridnav.report.timing import best_time
 from gridnav.sources.scans import compass_to_angle
 from gridnav.sources.sensor import beam_fan
-from gridnav.viz.map_figures import steps_montage, zoom_box
 
 TITLE = "Task 2: ray casting"
 TEMPLATE = "task2_ray_casting.md.j2"
@@ -51,12 +50,7 @@ def build(ctx: ReportContext) -> dict:
 
 def montage(ctx: ReportContext) -> str:
     run = ctx.canonical_run
-    zoom = zoom_box(run.poses, run.max_range + 20.0, run.geometry)
-    fig = steps_montage(run.log_odds, run.geometry, run.step_poses(), run.beam_ends(), zoom, run.obstacle_boxes,
-                        run.steps)
-    add_probability_bar(fig, fig.axes, shrink=0.6, pad=0.01)
-    sensor = ctx.scenario.sensor
-    add_map_legend(fig, sensor.beams, sensor.step_deg, sensor.max_range)
+    fig = steps_figure(run)
     fig.suptitle(f"The map after each of the {len(run.steps)} steps ({run.mode} updates, l_occ "
                  f"{ctx.scenario.sensor_model.l_occ:+g}, l_free {ctx.scenario.sensor_model.l_free:+g}); "
                  f"y grows downward as in the assignment")

@@ -11,9 +11,9 @@ from gridnav import _core
 from gridnav.report.context import ReportContext
 from gridnav.sources.scans import compass_to_angle
 from gridnav.sources.sensor import beam_fan, new_log_odds_grid, sensor_model
-from gridnav.report.map_legend import add_map_legend, add_probability_bar
 from gridnav.report.tables import Table
 from gridnav.viz.map_figures import grid_extent, plot_log_odds, plot_outlines, plot_scan
+from gridnav.viz.map_legend import add_map_legend, add_probability_bar
 
 TITLE = "Task 3: the 10th measurement"
 TEMPLATE = "task3_tenth_measurement.md.j2"

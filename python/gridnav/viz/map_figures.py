@@ -111,7 +111,7 @@ def map_step_figure(log_odds: np.ndarray, geometry: _core.GridGeometry, pose: np
     full.set_title("whole map")
     near.set_xlim(zoom[0], zoom[1])
     near.set_ylim(zoom[3], zoom[2])
-    near.set_title("around the obstacle (dashed: ground truth)")
+    near.set_title("around the obstacles")
     x, y = float(pose[0]), float(pose[1])
     robot.set_xlim(x - close_up, x + close_up)
     robot.set_ylim(y + close_up, y - close_up)
@@ -144,10 +144,19 @@ def steps_montage(log_odds: np.ndarray, geometry: _core.GridGeometry, poses: np.
     return fig
 
 
-def zoom_box(poses: np.ndarray, margin: float, geometry: _core.GridGeometry) -> tuple[float, float, float, float]:
-    """A square (x0, x1, y0, y1) around the poses, widened by margin and kept inside the grid."""
+def zoom_box(poses: np.ndarray, margin: float, geometry: _core.GridGeometry,
+             boxes: np.ndarray | None = None) -> tuple[float, float, float, float]:
+    """A square (x0, x1, y0, y1) around the poses widened by margin and around every obstacle box
+    (R, 4) as x0, y0, x1, y1 widened by a tenth of margin, kept inside the grid: a scenario whose
+    obstacles lie beyond the robot's reach still shows them all."""
+    poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
     x0, y0 = poses[:, 0].min() - margin, poses[:, 1].min() - margin
     x1, y1 = poses[:, 0].max() + margin, poses[:, 1].max() + margin
+    if boxes is not None and len(boxes):
+        b = np.asarray(boxes, dtype=np.float64).reshape(-1, 4)
+        pad = margin / 10.0
+        x0, y0 = min(x0, b[:, 0].min() - pad), min(y0, b[:, 1].min() - pad)
+        x1, y1 = max(x1, b[:, 2].max() + pad), max(y1, b[:, 3].max() + pad)
     side = max(x1 - x0, y1 - y0)
     cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
     left, right, bottom, top = grid_extent(geometry)

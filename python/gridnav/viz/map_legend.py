@@ -1,6 +1,6 @@
-"""What the report's map figures add to viz's panels so that a new reader can read them: a colour bar
-of the occupancy probability and a legend of the beams, the robot's arrow (with the heading
-convention) and the true obstacle."""
+"""What the map figures (make run's and the report's) add to their panels so that a new reader can
+read them: a colour bar of the occupancy probability and a legend of the beams, the robot's arrow
+(with the heading convention) and the true obstacles."""
 
 from __future__ import annotations
 
