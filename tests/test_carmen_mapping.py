@@ -183,7 +183,7 @@ def intel_files(tmp_path_factory):
 
 def test_gridnav_carmen_writes_the_files(intel_files, intel):
     names = sorted(p.name for p in intel_files.iterdir())
-    assert names == ["map.npz", "map.pgm", "map.png", "map.yaml"]
+    assert names == ["gridnav-run.json", "map.npz", "map.pgm", "map.png", "map.yaml"]
     assert (intel_files / "map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     saved = load_map(intel_files / "map.npz")
     assert saved.frame == "metric"

@@ -441,7 +441,7 @@ def bag_files(bags, tmp_path_factory):
 
 
 def test_gridnav_bag_writes_the_carmen_commands_files(bag_files, ros1_map):
-    assert sorted(p.name for p in bag_files.iterdir()) == ["map.npz", "map.pgm", "map.png", "map.yaml"]
+    assert sorted(p.name for p in bag_files.iterdir()) == ["gridnav-run.json", "map.npz", "map.pgm", "map.png", "map.yaml"]
     assert (bag_files / "map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     saved = load_map(bag_files / "map.npz")
     assert saved.frame == "metric" and saved.geometry == ros1_map.geometry

@@ -1,21 +1,40 @@
-"""The ``gridnav`` command, one module per command: ``gridnav map``, ``gridnav plan``, ``gridnav run``.
+"""The ``gridnav`` command, one module per command: ``gridnav map``, ``gridnav plan``, ``gridnav run``,
+``gridnav carmen``, ``gridnav bag``, ``gridnav report``.
 
 Exit codes: 0 done; 1 the planner found no path within its budget (the files are written all the
-same); 2 a bad argument, scenario or file (one line on stderr).
+same); 2 a bad argument, scenario or file (one line on stderr); 130 interrupted by Ctrl-C (SIGINT),
+143 terminated (SIGTERM), each with one line and no traceback.
+
+A command that writes a folder (``--out``) writes into a staging folder beside it and swaps it in
+when it has finished (``gridnav.io.output_folder``): an interrupted or failed run leaves the previous
+results as they were.
 """
 
 from __future__ import annotations
 
+import signal
 import sys
 
 from gridnav.cli import bag_command, carmen_command, map_command, plan_command, report_command, run_command
-from gridnav.cli.common import OneLineParser
+from gridnav.cli.common import OneLineParser, say
+from gridnav.io.output_folder import OutputFolder
+
+COMMANDS = (map_command, plan_command, run_command, carmen_command, bag_command, report_command)
+
+
+class Terminated(BaseException):
+    """SIGTERM, raised in the main thread like KeyboardInterrupt for SIGINT, so that the same clean-up
+    runs (a BaseException: no ``except Exception`` swallows it)."""
+
+
+def _terminate(signum, frame) -> None:
+    raise Terminated
 
 
 def build_parser() -> OneLineParser:
     parser = OneLineParser(prog="gridnav", description="Occupancy-grid mapping and RRT planning.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
-    for command in (map_command, plan_command, run_command, carmen_command, bag_command, report_command):
+    for command in COMMANDS:
         command.add_parser(sub)
     return parser
 
@@ -25,8 +44,30 @@ def main(argv: list[str] | None = None) -> int:
         args = build_parser().parse_args(argv)
     except SystemExit as exc:  # --help, or a usage error already printed in one line
         return int(exc.code or 0)
+    previous = signal.signal(signal.SIGTERM, _terminate)
+    folder = None
     try:
-        return args.func(args) or 0
+        out = getattr(args, "out", None)
+        if out is None:
+            return args.func(args) or 0
+        folder = OutputFolder(out, args.command, sys.argv[1:] if argv is None else argv)
+        with folder:
+            args.out = folder.staging
+            code = args.func(args) or 0
+        say(f"{args.command}: files in {folder.path}/")
+        return code
     except (ValueError, OSError) as exc:
         print(f"gridnav: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        return _stopped("interrupted (Ctrl-C)", folder, 130)
+    except Terminated:
+        return _stopped("terminated (SIGTERM)", folder, 143)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _stopped(why: str, folder: OutputFolder | None, code: int) -> int:
+    kept = "" if folder is None else f"; {folder.path} holds what it held before"
+    print(f"\ngridnav: {why}{kept}", file=sys.stderr)
+    return code

@@ -40,5 +40,4 @@ def run(args: argparse.Namespace) -> int:
     say(f"bag: {result.report.scans_mapped} scans mapped in {result.elapsed_s:.2f} s ({config.mode}, max range "
         f"{config.max_range:g} m) into {grid_summary(result.grid, result.survey.pose_frames[0])}")
     write_map_files(result, args.out, result.title(), progress=lambda m: say(f"bag: {m}"))
-    say(f"bag: files in {args.out}/")
     return 0

@@ -77,5 +77,4 @@ def run(args: argparse.Namespace) -> int:
         f"{config.max_range:g} m, readings >= {config.no_return:g} m no-return misses) into "
         f"{grid_summary(result.grid)}")
     write_carmen_map_files(result, args.out, progress=lambda m: say(f"carmen: {m}"))
-    say(f"carmen: files in {args.out}/")
     return 0

@@ -30,7 +30,6 @@ def map_scenario(scenario: Scenario, out: Path) -> MappingRun:
     result = run_mapping(scenario, progress=lambda done, n: say(f"map: scan {done}/{n} inserted"))
     say(f"map: {total} scans in {time.perf_counter() - t0:.2f} s ({scenario.mapping.mode})")
     write_mapping_files(result, out, progress=lambda m: say(f"map: {m}"))
-    say(f"map: files in {out}/")
     return result
 
 

@@ -126,7 +126,6 @@ def run_on_map(args: argparse.Namespace) -> int:
     spec = map_planning_spec(loaded.geometry, args.start, args.goal, loaded.default_occupied_above,
                              "command line", option_name, **options)
     result = plan_map_file(loaded, spec, args.out)
-    say(f"plan: files in {args.out}/")
     return 0 if result.result.solved else 1
 
 
@@ -138,5 +137,4 @@ def run(args: argparse.Namespace) -> int:
     scenario = scenario.replaced_in("planning", "command line", option_name, **planning)
     check_scenario(scenario)
     result = plan_scenario(scenario, args.out, "plan")
-    say(f"plan: files in {args.out}/")
     return 0 if result.result.solved else 1

@@ -27,5 +27,5 @@ def run(args: argparse.Namespace) -> int:
     from gridnav.report import build_report  # matplotlib and jinja2 only when a report is asked for
 
     built = build_report(args.out, quick=args.quick, benchmark=args.benchmark, carmen_log=args.carmen_log)
-    say(f"report: {built.markdown} and {built.html} ({len(built.figures)} figures) in {built.seconds:.1f} s")
+    say(f"report: {built.markdown.name} and {built.html.name} ({len(built.figures)} figures) in {built.seconds:.1f} s")
     return 0

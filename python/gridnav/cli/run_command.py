@@ -44,5 +44,4 @@ def run(args: argparse.Namespace) -> int:
         with_planner = scenario.replaced_in("planning", "command line", option_name, planner=planner)
         result = plan_scenario(with_planner, args.out, stem, mapping.grid.log_odds)
         code = code or (0 if result.result.solved else 1)
-    say(f"plan: files in {args.out}/")
     return code

@@ -22,7 +22,7 @@ def atomic_write(path: str | os.PathLike[str], mode: str = "wb") -> Iterator[IO]
     target.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     try:
-        os.fchmod(fd, 0o666 & ~_umask())
+        os.fchmod(fd, 0o666 & ~current_umask())
         with os.fdopen(fd, mode) as f:
             yield f
             f.flush()
@@ -34,8 +34,8 @@ def atomic_write(path: str | os.PathLike[str], mode: str = "wb") -> Iterator[IO]
         raise
 
 
-def _umask() -> int:
-    # The umask can only be read by setting it; set it straight back.
+def current_umask() -> int:
+    """The process's umask. It can only be read by setting it: it is set straight back."""
     mask = os.umask(0o022)
     os.umask(mask)
     return mask
