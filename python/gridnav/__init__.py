@@ -49,7 +49,8 @@ from gridnav.io.saved_map import load_map, save_map
 from gridnav.pipelines.bag_mapping import BagMap, map_ros_bag
 from gridnav.pipelines.carmen_mapping import CarmenMap, map_carmen_log
 from gridnav.pipelines.mapping import MappingRun, map_scans, run_mapping
-from gridnav.pipelines.planning import PlanningRun, RrtPlanner, plan, planning_grid, run_planning, shortest_path
+from gridnav.pipelines.planning import (PlanningRun, PointlessSettingWarning, RrtPlanner, plan, planning_grid,
+                                       run_planning, shortest_path)
 from gridnav.pipelines.unknown_length import unknown_length
 from gridnav.sources.carmen_scans import carmen_scans
 from gridnav.sources.scans import ScanBatch, compass_to_angle, simulated_scans
@@ -75,6 +76,7 @@ __all__ = [
     "PlannerSettings",
     "PlanningConfig",
     "PlanningRun",
+    "PointlessSettingWarning",
     "Pose",
     "RrtPlanner",
     "ScanBatch",

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import signal
 import sys
+import warnings
 
 from gridnav.cli import bag_command, carmen_command, map_command, plan_command, report_command, run_command
 from gridnav.cli.common import OneLineParser, say
@@ -45,6 +46,16 @@ def main(argv: list[str] | None = None) -> int:
     except SystemExit as exc:  # --help, or a usage error already printed in one line
         return int(exc.code or 0)
     previous = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        with warnings.catch_warnings():  # shown once each, as one line, whatever filters the caller set
+            warnings.simplefilter("default")
+            warnings.showwarning = _one_line_warning
+            return _run(args, argv)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _run(args, argv: list[str] | None) -> int:
     folder = None
     try:
         out = getattr(args, "out", None)
@@ -63,8 +74,11 @@ def main(argv: list[str] | None = None) -> int:
         return _stopped("interrupted (Ctrl-C)", folder, 130)
     except Terminated:
         return _stopped("terminated (SIGTERM)", folder, 143)
-    finally:
-        signal.signal(signal.SIGTERM, previous)
+
+
+def _one_line_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """A warning (e.g. gridnav.PointlessSettingWarning) as one line, not Python's two with the source."""
+    print(f"gridnav: warning: {message}", file=sys.stderr, flush=True)
 
 
 def _stopped(why: str, folder: OutputFolder | None, code: int) -> int:

@@ -3,6 +3,7 @@ the configuration's schema."""
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from typing import Any
 
@@ -27,6 +28,15 @@ ANYTIME_PLANNERS = ("rrt-star", "informed-rrt-star")
 TREELESS_PLANNERS = ("any-angle",)
 
 
+# The planners that sample the goal point with probability goal_bias.
+GOAL_BIAS_PLANNERS = ("rrt", "rrt-star", "informed-rrt-star")
+
+
+class PointlessSettingWarning(UserWarning):
+    """Settings that let a run go on but make it pointless: it will spend its whole budget without a
+    path, or crawl. The run is not refused: such a setting can be a deliberate experiment."""
+
+
 def reported_gamma(planner: str, result: _core.PlannerResult) -> float | None:
     """The RRT* radius constant a run ended with (Informed RRT*: the informed set's), None for the
     planners without one."""
@@ -47,6 +57,37 @@ class RrtPlanner(_core.RrtPlanner):
             raise TypeError("RrtPlanner: give either settings or options, not both")
         settings = settings if settings is not None else planner_settings(options, "RrtPlanner")
         super().__init__(grid, **settings.core_options())
+        self._grid, self._settings = grid, settings
+        resolution = grid.geometry.resolution
+        if settings.planner not in TREELESS_PLANNERS and settings.step < resolution:
+            warnings.warn(f"RrtPlanner: step {settings.step:g} is below the cell size {resolution:g}: each edge "
+                          f"advances less than a cell, so the tree needs about {resolution / settings.step:.3g}x the "
+                          f"samples of a step of one cell to cross the same distance", PointlessSettingWarning, stacklevel=2)
+
+    def plan(self, start, goal) -> _core.PlannerResult:
+        """Plan from ``start`` to ``goal``; see the core's RrtPlanner.plan."""
+        settings = self._settings
+        if settings.goal_bias == 1 and settings.planner in GOAL_BIAS_PLANNERS and _line_blocked(self._grid, start, goal):
+            warnings.warn(f"RrtPlanner: goal_bias 1 samples only the goal, and the straight line from {_point(start)} "
+                          f"to {_point(goal)} is blocked: the tree can only grow toward the obstacle, so the run "
+                          f"will end its budget without a path", PointlessSettingWarning, stacklevel=2)
+        return super().plan(start, goal)
+
+
+def _line_blocked(grid: _core.OccupancyGrid, start, goal) -> bool:
+    """Whether the straight segment crosses an occupied cell (of the grid before any inflation);
+    False for a query the planner itself will refuse (an end outside the map or on an obstacle, which
+    a zero-length segment detects), so that its own error is the one raised."""
+    try:
+        ends_free = _core.segment_is_free(grid, start, start) and _core.segment_is_free(grid, goal, goal)
+        return ends_free and not _core.segment_is_free(grid, start, goal)
+    except (ValueError, TypeError, IndexError):
+        return False
+
+
+def _point(p) -> str:
+    x, y = (float(v) for v in p)
+    return f"({x:g}, {y:g})"
 
 
 def plan(grid: _core.OccupancyGrid, start, goal, **options: Any) -> _core.PlannerResult:
