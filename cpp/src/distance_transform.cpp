@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/grid_geometry.hpp"
+
 namespace gridnav {
 
 namespace {
@@ -106,7 +108,7 @@ DistanceMatrix distance_transform(const OccupancyGrid& grid) {
 
 OccupancyGrid inflate_obstacles(const OccupancyGrid& grid, double radius) {
     if (!std::isfinite(radius) || radius < 0.0) {
-        throw std::invalid_argument("inflate_obstacles: radius must be finite and >= 0, got " + std::to_string(radius));
+        throw std::invalid_argument("inflate_obstacles: radius must be finite and >= 0, got " + format_number(radius));
     }
     OccupancyGrid out = grid;
     if (radius == 0.0) return out;

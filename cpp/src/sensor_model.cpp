@@ -4,12 +4,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "gridnav/grid_geometry.hpp"
+
 namespace gridnav {
 
 SensorModel SensorModel::constant(double l_occ, double l_free) {
     if (!std::isfinite(l_occ) || !std::isfinite(l_free) || !(l_occ > 0.0) || !(l_free < 0.0)) {
         throw std::invalid_argument("SensorModel: need finite l_occ > 0 > l_free, got l_occ=" +
-                                    std::to_string(l_occ) + ", l_free=" + std::to_string(l_free));
+                                    format_number(l_occ) + ", l_free=" + format_number(l_free));
     }
     return SensorModel{static_cast<float>(l_occ), static_cast<float>(l_free)};
 }
@@ -18,7 +20,7 @@ SensorModel SensorModel::from_probabilities(double p_hit_given_occupied, double 
     auto check = [](double p, const char* name) {
         if (!(p > 0.0 && p < 1.0)) {
             throw std::invalid_argument(std::string("SensorModel.from_probabilities: ") + name +
-                                        " must lie in (0, 1), got " + std::to_string(p));
+                                        " must lie in (0, 1), got " + format_number(p));
         }
     };
     check(p_hit_given_occupied, "p_hit_given_occupied");

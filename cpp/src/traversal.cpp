@@ -13,8 +13,8 @@ CellWalker make_walker(const GridGeometry& g, const Vector2& origin, const Vecto
         throw std::invalid_argument(std::string(caller) + ": origin must be finite");
     }
     if (!g.contains_point(origin.x(), origin.y())) {
-        throw std::invalid_argument(std::string(caller) + ": origin (" + std::to_string(origin.x()) + ", " +
-                                    std::to_string(origin.y()) + ") lies outside the grid");
+        throw std::invalid_argument(std::string(caller) + ": origin " + format_point(origin.x(), origin.y()) +
+                                    " lies outside the " + g.describe());
     }
     const double norm = direction.norm();
     if (!std::isfinite(norm) || norm == 0.0) {
@@ -27,7 +27,7 @@ CellWalker make_walker(const GridGeometry& g, const Vector2& origin, const Vecto
 RayCells cast_ray(const GridGeometry& g, const Vector2& origin, const Vector2& direction, double max_range,
                   const OccupancyGrid* stop_at) {
     if (std::isnan(max_range) || max_range < 0.0) {
-        throw std::invalid_argument("cast_ray: max_range must be >= 0, got " + std::to_string(max_range));
+        throw std::invalid_argument("cast_ray: max_range must be >= 0, got " + format_number(max_range));
     }
     if (stop_at && !(stop_at->geometry() == g)) {
         throw std::invalid_argument("cast_ray: the stop grid has another geometry");
