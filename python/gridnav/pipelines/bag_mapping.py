@@ -5,45 +5,28 @@ the same pipeline, grid sizing and files as a CARMEN log's."""
 from __future__ import annotations
 
 import os
-import time
 from dataclasses import dataclass
 
-import numpy as np
-
-from gridnav import _core
 from gridnav.config.bag import BagMappingConfig
 from gridnav.io.ros_bag import BagError
-from gridnav.pipelines.mapping import Progress, map_scans
+from gridnav.pipelines.log_mapping import MappedLog, map_surveyed_log
+from gridnav.pipelines.mapping import Progress
 from gridnav.sources.bag_scans import BagReport, BagSurvey, bag_scans, survey_ros_bag
-from gridnav.sources.carmen_scans import log_grid_geometry
-from gridnav.sources.sensor import sensor_model
 
 
 @dataclass(frozen=True)
-class BagMap:
-    """A bag mapped into one grid.
+class BagMap(MappedLog):
+    """A bag mapped into one grid (see MappedLog for the grid, model, poses and time; the frame is the
+    poses' own, odom or map).
 
-    grid:      the final map, a LogOddsGrid in the poses' frame (odom or map; y up, metres), indexed [iy, ix].
-    model:     the SensorModel it was mapped with.
-    poses:     float64 (S, 3): x, y (metres), heading (radians, counter-clockwise) of the laser at each
-               scan mapped.
     survey:    what the first pass found (the poses, the mount, the scans within the poses' span).
     report:    what the mapping pass read, skipped and took as misses.
     config:    the settings used.
-    elapsed_s: seconds spent mapping (the second pass: reading, posing and inserting).
     """
 
-    grid: _core.LogOddsGrid
-    model: _core.SensorModel
-    poses: np.ndarray
     survey: BagSurvey
     report: BagReport
     config: BagMappingConfig
-    elapsed_s: float
-
-    @property
-    def geometry(self) -> _core.GridGeometry:
-        return self.grid.geometry
 
     def title(self) -> str:
         """The picture's title: the bag, the scans, the settings."""
@@ -68,21 +51,13 @@ def map_ros_bag(path: str | os.PathLike[str], config: BagMappingConfig | None = 
     if not isinstance(config, BagMappingConfig):
         raise TypeError(f"map_ros_bag: config must be a gridnav.BagMappingConfig, got {type(config).__name__}")
     survey = survey_ros_bag(path, config)
-    geometry = log_grid_geometry(survey, config.resolution, config.max_range, config.margin)
-    m = config.sensor_model
-    grid = _core.LogOddsGrid(geometry, m.prior_log_odds, m.clamp_min, m.clamp_max)
-    model = sensor_model(m)
-    inserter = _core.ScanInserter(model, config.mode)
     report = BagReport()
     batches = bag_scans(path, survey, config.max_range, config.batch_size, report)
-    t0 = time.perf_counter()
-    _, _, poses, _, _ = map_scans(grid, inserter, batches, config.max_range, snapshot_every=0, total=survey.scans,
-                                  progress=progress)
-    elapsed = time.perf_counter() - t0
+    mapped = map_surveyed_log(survey, config, batches, progress)
     if report.scans_mapped != survey.scans or report.scans_read != survey.scans_read:
         raise BagError(f"{path}: the bag changed while it was read: {survey.scans_read} scans ({survey.scans} within "
                        f"the poses' span) in the first pass, {report.scans_read} ({report.scans_mapped}) in the second")
-    return BagMap(grid, model, poses, survey, report, config, elapsed)
+    return BagMap(**vars(mapped), survey=survey, report=report, config=config)
 
 
 __all__ = ["BagMap", "map_ros_bag"]

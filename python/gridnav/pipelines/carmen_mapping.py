@@ -4,43 +4,27 @@ its scans through ``map_scans`` and one reusable ScanInserter, keeping only the 
 from __future__ import annotations
 
 import os
-import time
 from dataclasses import dataclass
 
-import numpy as np
-
-from gridnav import _core
 from gridnav.config import CarmenMappingConfig
 from gridnav.io.carmen import CarmenReport
-from gridnav.pipelines.mapping import Progress, map_scans
-from gridnav.sources.carmen_scans import LogSurvey, carmen_scans, log_grid_geometry, survey_carmen_log
-from gridnav.sources.sensor import sensor_model
+from gridnav.pipelines.log_mapping import MappedLog, map_surveyed_log
+from gridnav.pipelines.mapping import Progress
+from gridnav.sources.carmen_scans import LogSurvey, carmen_scans, survey_carmen_log
 
 
 @dataclass(frozen=True)
-class CarmenMap:
-    """A log mapped into one grid.
+class CarmenMap(MappedLog):
+    """A CARMEN log mapped into one grid (see MappedLog for the grid, model, poses and time).
 
-    grid:      the final map, a LogOddsGrid in the log's frame (y up, metres), indexed [iy, ix].
-    model:     the SensorModel it was mapped with.
-    poses:     float64 (S, 3): x, y (metres), theta (radians, counter-clockwise) of every scan's laser.
     survey:    what the first pass found (its scan count, the poses' bounding box, the beam counts).
     report:    what the mapping pass read and skipped.
     config:    the settings used.
-    elapsed_s: seconds spent mapping (the second pass: parsing and inserting).
     """
 
-    grid: _core.LogOddsGrid
-    model: _core.SensorModel
-    poses: np.ndarray
     survey: LogSurvey
     report: CarmenReport
     config: CarmenMappingConfig
-    elapsed_s: float
-
-    @property
-    def geometry(self) -> _core.GridGeometry:
-        return self.grid.geometry
 
 
 def map_carmen_log(path: str | os.PathLike[str], config: CarmenMappingConfig | None = None,
@@ -56,22 +40,14 @@ def map_carmen_log(path: str | os.PathLike[str], config: CarmenMappingConfig | N
     if not isinstance(config, CarmenMappingConfig):
         raise TypeError(f"map_carmen_log: config must be a gridnav.CarmenMappingConfig, got {type(config).__name__}")
     survey = survey_carmen_log(path, config.skip_bad_lines)
-    geometry = log_grid_geometry(survey, config.resolution, config.max_range, config.margin)
-    m = config.sensor_model
-    grid = _core.LogOddsGrid(geometry, m.prior_log_odds, m.clamp_min, m.clamp_max)
-    model = sensor_model(m)
-    inserter = _core.ScanInserter(model, config.mode)
     report = CarmenReport()
     batches = carmen_scans(path, config.max_range, config.no_return, config.batch_size, config.skip_bad_lines,
                            report)
-    t0 = time.perf_counter()
-    _, _, poses, _, _ = map_scans(grid, inserter, batches, config.max_range, snapshot_every=0, total=survey.scans,
-                                  progress=progress)
-    elapsed = time.perf_counter() - t0
+    mapped = map_surveyed_log(survey, config, batches, progress)
     if report.scan_count != survey.scans:
         raise ValueError(f"{path}: the log changed while it was read: {survey.scans} scans in the first pass, "
                          f"{report.scan_count} in the second")
-    return CarmenMap(grid, model, poses, survey, report, config, elapsed)
+    return CarmenMap(**vars(mapped), survey=survey, report=report, config=config)
 
 
 __all__ = ["CarmenMap", "map_carmen_log"]

@@ -28,21 +28,21 @@ class BenchmarkRecord:
 
     def value(self, *keys: str) -> float | None:
         """The number at data[k0][k1]..., None when the record has none."""
-        node: Any = self.data
-        for key in keys:
-            if not isinstance(node, dict) or key not in node:
-                return None
-            node = node[key]
+        node = self._at(keys)
         return float(node) if isinstance(node, (int, float)) and not isinstance(node, bool) else None
 
     def text(self, *keys: str) -> str | None:
         """The string at data[k0][k1]..., None when the record has none."""
+        node = self._at(keys)
+        return node if isinstance(node, str) else None
+
+    def _at(self, keys: tuple[str, ...]) -> Any:
         node: Any = self.data
         for key in keys:
             if not isinstance(node, dict) or key not in node:
                 return None
             node = node[key]
-        return node if isinstance(node, str) else None
+        return node
 
     def provenance(self, section: str | None = None) -> str:
         """'make bench, 2026-12-14, on <machine>': the run of ``section`` when the record names one

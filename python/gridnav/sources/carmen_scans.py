@@ -68,10 +68,14 @@ def survey_carmen_log(path: str | os.PathLike[str], skip_bad_lines: bool = False
 
 
 class SurveyedPoses(Protocol):
-    """What sizing a grid needs of a first pass over a log: a LogSurvey, or a ROS bag's BagSurvey."""
+    """What sizing a grid (and counting progress) needs of a first pass over a log: a LogSurvey, or a
+    ROS bag's BagSurvey."""
 
     @property
     def source(self) -> Path: ...
+
+    @property
+    def scans(self) -> int: ...
 
     @property
     def pose_min(self) -> tuple[float, float]: ...
