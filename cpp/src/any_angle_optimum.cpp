@@ -17,31 +17,47 @@ namespace {
 
 constexpr double kNudgeCells = 1e-6;
 
-// Convex corners of the blocked cells, each nudged into the free cell that sees it.
+// Convex corners of the blocked cells, each nudged into the free cell that sees it: a grid vertex
+// where one of its four cells is blocked and the other three are free. Only blocked cells can
+// have one, so only they are visited (a sparse map has few: the canonical one takes about 1 ms
+// instead of the 16 M neighbour tests of visiting every vertex); cells outside the grid count as
+// blocked but can never have one. The corners are sorted by vertex (row, column) and then by the
+// free cell's side, the order in which the search meets its ties.
 std::vector<Vector2> convex_corners(const OccupancyGrid& grid) {
     const GridGeometry& g = grid.geometry();
-    auto blocked = [&](int ix, int iy) {
+    auto free = [&](int ix, int iy) {
         const Cell c{ix, iy};
-        return !g.contains(c) || grid.occupied_unchecked(c);
+        return g.contains(c) && !grid.occupied_unchecked(c);
+    };
+    struct Corner {
+        long long order;  // ((j * (width + 1) + i) * 4 + side), side = (dy + 1) * 2 + (dx + 1)
+        Vector2 point;
     };
     const double nudge = kNudgeCells * g.resolution();
-    std::vector<Vector2> corners;
-    for (int j = 0; j <= g.height(); ++j) {
-        for (int i = 0; i <= g.width(); ++i) {
-            // The four cells at vertex (i, j): f = (i + dx, j + dy) for dx, dy in {-1, 0}.
+    std::vector<Corner> found;
+    for (int by = 0; by < g.height(); ++by) {
+        for (int bx = 0; bx < g.width(); ++bx) {
+            if (!grid.occupied_unchecked(Cell{bx, by})) continue;
             for (int dy = -1; dy <= 0; ++dy) {
                 for (int dx = -1; dx <= 0; ++dx) {
+                    // The vertex (i, j) with this blocked cell diagonally opposite the free cell f.
+                    const int i = bx + 1 + dx, j = by + 1 + dy;
                     const int fx = i + dx, fy = j + dy;
-                    const int ox = i - 1 - dx, oy = j - 1 - dy;  // the cell diagonally opposite f
-                    if (blocked(fx, fy) || blocked(ox, fy) || blocked(fx, oy) || !blocked(ox, oy)) continue;
+                    if (!free(fx, fy) || !free(bx, fy) || !free(fx, by)) continue;
                     const double sx = dx < 0 ? -1.0 : 1.0;  // toward f's centre
                     const double sy = dy < 0 ? -1.0 : 1.0;
-                    corners.emplace_back(g.origin_x() + i * g.resolution() + sx * nudge,
-                                         g.origin_y() + j * g.resolution() + sy * nudge);
+                    const long long vertex = static_cast<long long>(j) * (g.width() + 1) + i;
+                    found.push_back({vertex * 4 + (dy + 1) * 2 + (dx + 1),
+                                     Vector2(g.origin_x() + i * g.resolution() + sx * nudge,
+                                             g.origin_y() + j * g.resolution() + sy * nudge)});
                 }
             }
         }
     }
+    std::sort(found.begin(), found.end(), [](const Corner& a, const Corner& b) { return a.order < b.order; });
+    std::vector<Vector2> corners;
+    corners.reserve(found.size());
+    for (const Corner& c : found) corners.push_back(c.point);
     return corners;
 }
 
