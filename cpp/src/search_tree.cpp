@@ -32,14 +32,38 @@ std::size_t Tree::add(const Vector2& p, long long parent, double cost) {
     costs_.push_back(cost);
     children_.emplace_back();
     if (parent >= 0) children_[static_cast<std::size_t>(parent)].push_back(i);
-    nn_->add(i);
+    index_new_vertices();
     return i;
+}
+
+void Tree::index_new_vertices() {
+    if (!indexed()) return;
+    if (in_nn_ + 1 == points_.size()) {
+        nn_->add(in_nn_++);
+        return;
+    }
+    std::vector<std::size_t> fresh(points_.size() - in_nn_);
+    for (std::size_t k = 0; k < fresh.size(); ++k) fresh[k] = in_nn_ + k;
+    nn_->add(fresh);  // GNAT builds its tree from the batch
+    in_nn_ = points_.size();
 }
 
 // One query decides: the two nearest show whether there is a tie at all, and only then (rarely) are
 // all equally near vertices gathered.
 std::size_t Tree::nearest(const Vector2& q) {
     query_ = q;
+    if (!indexed()) {  // strict <: the oldest of equally near vertices wins, as below
+        std::size_t best = 0;
+        double d = distance(points_[0], q);
+        for (std::size_t i = 1; i < points_.size(); ++i) {
+            const double di = distance(points_[i], q);
+            if (di < d) {
+                d = di;
+                best = i;
+            }
+        }
+        return best;
+    }
     if (type_ != NearestNeighborsType::Gnat) return nn_->nearest(kQuery);
     nn_->nearestK(kQuery, 2, scratch_);
     std::size_t best = scratch_[0];
@@ -57,6 +81,13 @@ std::size_t Tree::nearest(const Vector2& q) {
 // that every structure gives alike.
 void Tree::near(const Vector2& q, double radius, std::vector<std::size_t>& out) {
     query_ = q;
+    if (!indexed()) {  // within the radius, ends included, as OMPL's structures count them
+        out.clear();
+        for (std::size_t i = 0; i < points_.size(); ++i) {
+            if (distance(points_[i], q) <= radius) out.push_back(i);
+        }
+        return;
+    }
     nn_->nearestR(kQuery, radius, out);
     std::sort(out.begin(), out.end());
 }
@@ -105,7 +136,8 @@ std::vector<long long> Tree::keep_only(const std::vector<char>& keep) {
         if (parents_[u] >= 0) children_[static_cast<std::size_t>(parents_[u])].push_back(u);
     }
     nn_->clear();
-    for (std::size_t u = 0; u < kept; ++u) nn_->add(u);
+    in_nn_ = 0;
+    index_new_vertices();
     return index;
 }
 

@@ -24,9 +24,15 @@ inline double distance(const Vector2& a, const Vector2& b) {
 
 // The structure's distance function reads the vertex array; the index kQuery stands for the point
 // being queried. Not copyable: the structure's distance function holds `this`.
+//
+// With GNAT, a small tree is searched by a plain scan of the vertex array instead, and GNAT is built
+// only when the tree outgrows kScanUpTo vertices: a GNAT node scans up to 50 points anyway, through
+// a std::function per distance, and most first solutions need a tree of tens to hundreds of
+// vertices. The answers are the same either way (exact, the oldest among equally near ones).
 class Tree {
 public:
     static constexpr std::size_t kQuery = std::numeric_limits<std::size_t>::max();
+    static constexpr std::size_t kScanUpTo = 128;
 
     explicit Tree(NearestNeighborsType type);
     Tree(const Tree&) = delete;
@@ -68,8 +74,13 @@ public:
 
 private:
     const Vector2& at(std::size_t i) const { return i == kQuery ? query_ : points_[i]; }
+    // Whether the queries go to nn_ (otherwise: the scan of the vertex array).
+    bool indexed() const { return type_ != NearestNeighborsType::Gnat || points_.size() > kScanUpTo; }
+    // Adds the vertices nn_ does not hold yet, once the tree is past kScanUpTo (GNAT only).
+    void index_new_vertices();
 
     NearestNeighborsType type_;
+    std::size_t in_nn_ = 0;  // vertices 0 .. in_nn_ - 1 are in nn_
     std::unique_ptr<ompl::NearestNeighbors<std::size_t>> nn_;
     std::vector<Vector2> points_;
     std::vector<long long> parents_;

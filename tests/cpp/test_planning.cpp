@@ -77,9 +77,11 @@ TEST_CASE("RRT solves the canonical problem and the same seed gives the same tre
     }
 }
 
+// GNAT is built only once a tree outgrows the scan of its first vertices (detail::Tree::kScanUpTo):
+// these trees cross that size, and Informed RRT*'s pruning shrinks them back across it.
 TEST_CASE("GNAT and the linear scan give identical trees") {
     const OccupancyGrid world = test::canonical_world();
-    for (PlannerType type : {PlannerType::Rrt, PlannerType::RrtStar}) {
+    for (PlannerType type : {PlannerType::Rrt, PlannerType::RrtStar, PlannerType::InformedRrtStar}) {
         for (std::uint64_t seed : {1u, 2u, 3u}) {
             PlannerOptions o = options(type, seed, 2500);
             o.keep_running = true;
@@ -87,7 +89,7 @@ TEST_CASE("GNAT and the linear scan give identical trees") {
             const PlannerResult linear = plan(world, kStart, kGoal, o);
             o.nearest = NearestNeighborsType::Gnat;
             const PlannerResult gnat = plan(world, kStart, kGoal, o);
-            REQUIRE(linear.nodes.rows() > 1000);
+            REQUIRE(linear.nodes.rows() > 500);  // well past the scan
             CHECK(same_tree(linear, gnat));
         }
     }

@@ -40,7 +40,8 @@ class PlannerSettings(StrictModel):
 
     planner: PlannerName = Field("rrt", description="the planner")
     nearest: NearestNeighborsName = Field(
-        "gnat", description="OMPL's nearest-neighbour structure (gnat and linear exact, sqrt-approx approximate)")
+        "gnat", description="OMPL's nearest-neighbour structure (gnat and linear exact, sqrt-approx approximate; "
+                "gnat scans a tree of up to 128 vertices directly and builds GNAT past that)")
     step: float = Field(25.0, gt=0, description="maximum edge length (Steer), world units")
     goal_bias: float = Field(0.05, ge=0, le=1, description="probability that a sample is the goal point")
     goal_radius: float = Field(
