@@ -157,3 +157,27 @@ def test_a_signal_mid_run_exits_cleanly_and_keeps_the_previous_results(tmp_path,
     assert last == f"gridnav: {why}; {out} holds what it held before"
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
     assert _staging_folders(tmp_path) == []
+
+
+@pytest.mark.parametrize("signum, code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_a_stop_whose_exception_was_lost_still_keeps_the_previous_results(tmp_path, monkeypatch, signum, code):
+    """Python drops an exception raised inside a finalizer; a signal that lands there must still stop
+    the run from committing."""
+    import gridnav.cli.map_command as map_command
+
+    def run_that_loses_the_exception(args):
+        (args.out / "map.npz").write_bytes(b"the new run")
+        try:
+            signal.getsignal(signum)(signum, None)  # what the handler does, inside a finalizer
+        except BaseException:
+            pass
+        return 0
+
+    out = tmp_path / "out"
+    with OutputFolder(out, "map") as previous:
+        (previous.staging / "map.npz").write_bytes(b"the previous run")
+    monkeypatch.setattr(map_command, "run", run_that_loses_the_exception)
+    assert main(["map", "--out", str(out)]) == code
+    assert (out / "map.npz").read_bytes() == b"the previous run"
+    assert _staging_folders(tmp_path) == []
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # handlers restored

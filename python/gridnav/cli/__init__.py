@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import signal
 import sys
+import threading
 import warnings
 
 from gridnav.cli import bag_command, carmen_command, map_command, plan_command, report_command, run_command
@@ -28,8 +29,35 @@ class Terminated(BaseException):
     runs (a BaseException: no ``except Exception`` swallows it)."""
 
 
-def _terminate(signum, frame) -> None:
-    raise Terminated
+class StopSignals:
+    """SIGINT and SIGTERM raise KeyboardInterrupt and Terminated, and are remembered: Python drops an
+    exception raised inside a finalizer (a ``__del__`` that runs at that moment), so the exception
+    alone could be lost and the run go on to commit. ``check()`` before committing raises it again.
+    Handlers are installed from the main thread only (Python allows no other)."""
+
+    def __init__(self) -> None:
+        self.received: int | None = None
+        self._previous: dict[int, object] = {}
+
+    def __enter__(self) -> "StopSignals":
+        if threading.current_thread() is threading.main_thread():
+            for signum in (signal.SIGINT, signal.SIGTERM):
+                self._previous[signum] = signal.signal(signum, self._stop)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for signum, handler in self._previous.items():
+            signal.signal(signum, handler)
+
+    def _stop(self, signum, frame) -> None:
+        self.received = signum
+        self.check()
+
+    def check(self) -> None:
+        if self.received == signal.SIGINT:
+            raise KeyboardInterrupt
+        if self.received == signal.SIGTERM:
+            raise Terminated
 
 
 def build_parser() -> OneLineParser:
@@ -45,17 +73,13 @@ def main(argv: list[str] | None = None) -> int:
         args = build_parser().parse_args(argv)
     except SystemExit as exc:  # --help, or a usage error already printed in one line
         return int(exc.code or 0)
-    previous = signal.signal(signal.SIGTERM, _terminate)
-    try:
-        with warnings.catch_warnings():  # shown once each, as one line, whatever filters the caller set
-            warnings.simplefilter("default")
-            warnings.showwarning = _one_line_warning
-            return _run(args, argv)
-    finally:
-        signal.signal(signal.SIGTERM, previous)
+    with StopSignals() as signals, warnings.catch_warnings():  # warnings: once each, one line, whatever
+        warnings.simplefilter("default")                          # filters the caller set
+        warnings.showwarning = _one_line_warning
+        return _run(args, argv, signals)
 
 
-def _run(args, argv: list[str] | None) -> int:
+def _run(args, argv: list[str] | None, signals: StopSignals) -> int:
     folder = None
     try:
         out = getattr(args, "out", None)
@@ -65,6 +89,7 @@ def _run(args, argv: list[str] | None) -> int:
         with folder:
             args.out = folder.staging
             code = args.func(args) or 0
+            signals.check()  # a stop whose exception was lost: the folder is not committed
         say(f"{args.command}: files in {folder.path}/")
         return code
     except (ValueError, OSError) as exc:
