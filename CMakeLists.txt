@@ -11,6 +11,15 @@ endif()
 
 option(GRIDNAV_BUILD_TESTS "Build the C++ test binary (needs doctest and OctoMap)" OFF)
 option(GRIDNAV_BUILD_BENCHMARKS "Build gridnav_bench and gridnav_plan_bench (needs OctoMap)" OFF)
+option(GRIDNAV_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (make sanitize)" OFF)
+
+# make sanitize: every target of this project (core, extension, tests) is instrumented. Undefined
+# behaviour aborts instead of printing and going on, so that a UB report fails the tests;
+# -fno-omit-frame-pointer keeps the reports' stack traces whole.
+if(GRIDNAV_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Everything comes from Debian packages: no download at configure time.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

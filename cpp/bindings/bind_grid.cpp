@@ -10,6 +10,7 @@
 
 #include "array_checks.hpp"
 #include "bindings.hpp"
+#include "grid_claim.hpp"
 #include "gridnav/grid_geometry.hpp"
 #include "gridnav/log_odds_grid.hpp"
 #include "gridnav/occupancy_grid.hpp"
@@ -39,6 +40,7 @@ py::array_t<T> filled_by(const LogOddsGrid& g, void (LogOddsGrid::*fill)(T*) con
     py::array_t<T> out({static_cast<py::ssize_t>(g.geometry().height()), static_cast<py::ssize_t>(g.geometry().width())});
     T* o = out.mutable_data();
     {
+        const GridClaim claim(g, GridClaim::Kind::Read);
         py::gil_scoped_release release;
         (g.*fill)(o);
     }
@@ -87,6 +89,7 @@ void bind_grid(py::module_& m) {
                  py::array_t<long long> out({n, static_cast<py::ssize_t>(2)});
                  long long* o = out.mutable_data();
                  const double* in = p.data();
+                 py::gil_scoped_release release;
                  for (py::ssize_t i = 0; i < n; ++i) {
                      const Cell c = g.world_to_cell(in[2 * i], in[2 * i + 1]);
                      o[2 * i] = c.ix;
@@ -135,7 +138,10 @@ void bind_grid(py::module_& m) {
 
     py::class_<LogOddsGrid>(m, "LogOddsGrid",
                             "Dense 2D log-odds occupancy map (float32, row-major, indexed [iy, ix]).\n"
-                            "A cell is unknown while it equals the prior exactly.")
+                            "A cell is unknown while it equals the prior exactly.\n"
+                            "Threads: any number of calls may read a grid at once, but an update (an insertion,\n"
+                            "set_log_odds, set_clamping, reset) overlaps no other call on the same grid: the later\n"
+                            "call raises RuntimeError instead of waiting. The log_odds view is not guarded.")
         .def(py::init<const GridGeometry&, float, float, float>(), py::arg("geometry"),
              py::arg("prior_log_odds") = 0.0f, py::arg("clamp_min") = LogOddsGrid::kDefaultClampMin,
              py::arg("clamp_max") = LogOddsGrid::kDefaultClampMax,
@@ -146,7 +152,12 @@ void bind_grid(py::module_& m) {
                                "The value every cell starts at; a cell is unknown while it holds it.")
         .def_property_readonly("clamp_min", &LogOddsGrid::clamp_min, "Lower clamping bound of every update.")
         .def_property_readonly("clamp_max", &LogOddsGrid::clamp_max, "Upper clamping bound of every update.")
-        .def("set_clamping", &LogOddsGrid::set_clamping, py::arg("clamp_min"), py::arg("clamp_max"),
+        .def("set_clamping",
+             [](LogOddsGrid& g, float lo, float hi) {
+                 const GridClaim claim(g, GridClaim::Kind::Update);
+                 g.set_clamping(lo, hi);
+             },
+             py::arg("clamp_min"), py::arg("clamp_max"),
              "New clamping bounds for later updates; existing values are kept. Raises ValueError unless\n"
              "clamp_min <= prior_log_odds <= clamp_max.")
         .def_property_readonly("log_odds", [](py::object self) { return matrix_view(self.cast<LogOddsGrid&>().data(), self); },
@@ -156,13 +167,31 @@ void bind_grid(py::module_& m) {
              "A new float64 array (height, width) of occupancy probabilities.")
         .def("known_mask", [](const LogOddsGrid& g) { return filled_by(g, &LogOddsGrid::fill_known_mask); },
              "A new bool array (height, width): True where a cell is known, i.e. differs from the prior.")
-        .def("get_log_odds", [](const LogOddsGrid& g, int ix, int iy) { return g.log_odds(Cell{ix, iy}); },
+        .def("get_log_odds",
+             [](const LogOddsGrid& g, int ix, int iy) {
+                 const GridClaim claim(g, GridClaim::Kind::Read);
+                 return g.log_odds(Cell{ix, iy});
+             },
              py::arg("ix"), py::arg("iy"), "Raises IndexError outside the grid.")
-        .def("set_log_odds", [](LogOddsGrid& g, int ix, int iy, float v) { g.set_log_odds(Cell{ix, iy}, v); },
+        .def("set_log_odds",
+             [](LogOddsGrid& g, int ix, int iy, float v) {
+                 const GridClaim claim(g, GridClaim::Kind::Update);
+                 g.set_log_odds(Cell{ix, iy}, v);
+             },
              py::arg("ix"), py::arg("iy"), py::arg("value"), "Raises IndexError outside the grid.")
-        .def("probability", [](const LogOddsGrid& g, int ix, int iy) { return g.probability(Cell{ix, iy}); },
+        .def("probability",
+             [](const LogOddsGrid& g, int ix, int iy) {
+                 const GridClaim claim(g, GridClaim::Kind::Read);
+                 return g.probability(Cell{ix, iy});
+             },
              py::arg("ix"), py::arg("iy"), "Raises IndexError outside the grid.")
-        .def("reset", &LogOddsGrid::reset, "Every cell back to the prior.")
+        .def("reset",
+             [](LogOddsGrid& g) {
+                 const GridClaim claim(g, GridClaim::Kind::Update);
+                 py::gil_scoped_release release;
+                 g.reset();
+             },
+             "Every cell back to the prior.")
         .def_property_readonly("memory_bytes", &LogOddsGrid::memory_bytes, "Bytes of the dense storage.");
 
     py::class_<OccupancyGrid>(m, "OccupancyGrid",
@@ -178,10 +207,15 @@ void bind_grid(py::module_& m) {
                                              o.x(), o.y()));
                 const double* in = a.data();
                 std::uint8_t* out = g.data().data();
-                for (py::ssize_t i = 0; i < a.size(); ++i) {
-                    if (std::isnan(in[i])) throw py::value_error("OccupancyGrid.from_array: occupied contains NaN");
-                    out[i] = in[i] != 0.0;
+                bool has_nan = false;
+                {
+                    py::gil_scoped_release release;
+                    for (py::ssize_t i = 0; i < a.size(); ++i) {
+                        has_nan |= std::isnan(in[i]);
+                        out[i] = in[i] != 0.0;
+                    }
                 }
+                if (has_nan) throw py::value_error("OccupancyGrid.from_array: occupied contains NaN");
                 return g;
             },
             py::arg("occupied"), py::arg("resolution") = 1.0, py::arg("origin") = py::make_tuple(0.0, 0.0),
@@ -189,7 +223,10 @@ void bind_grid(py::module_& m) {
         .def_static(
             "from_log_odds",
             [](const LogOddsGrid& grid, double occupied_above, const std::string& unknown) {
-                return OccupancyGrid::from_log_odds(grid, occupied_above, parse_unknown(unknown));
+                const UnknownPolicy policy = parse_unknown(unknown);
+                const GridClaim claim(grid, GridClaim::Kind::Read);
+                py::gil_scoped_release release;
+                return OccupancyGrid::from_log_odds(grid, occupied_above, policy);
             },
             py::arg("grid"), py::arg("occupied_above") = 0.5, py::arg("unknown") = "occupied",
             "Threshold a mapped grid: occupied where p > occupied_above; cells still at the prior\n"

@@ -9,6 +9,7 @@
 
 #include "array_checks.hpp"
 #include "bindings.hpp"
+#include "grid_claim.hpp"
 #include "gridnav/beam_fan.hpp"
 #include "gridnav/direction.hpp"
 #include "gridnav/scan_insertion.hpp"
@@ -47,15 +48,17 @@ py::array_t<double> to_numpy(const std::vector<double>& v) {
 }
 
 // The Python ScanInserter: the core's, and a lock. Its calls release the GIL and share the
-// inserter's scratch, so two threads using one inserter take turns instead of corrupting it.
+// inserter's scratch, so two threads using one inserter take turns instead of corrupting it. Two
+// threads inserting into one grid do not take turns: the second raises RuntimeError (GridClaim).
 class BoundInserter {
 public:
     BoundInserter(const SensorModel& model, const std::string& mode, const char* fn)
         : inserter_(model, parse_insert_mode(mode, fn)) {}
 
-    // f(inserter) with the GIL released and the inserter to itself.
+    // f(inserter) with the GIL released, the grid claimed for an update and the inserter to itself.
     template <class F>
-    InsertStats run(F&& f) {
+    InsertStats run(LogOddsGrid& grid, F&& f) {
+        const GridClaim claim(grid, GridClaim::Kind::Update);
         py::gil_scoped_release release;
         std::lock_guard<std::mutex> lock(mutex_);
         return f(inserter_);
@@ -83,7 +86,7 @@ InsertStats insert_scan(BoundInserter& self, LogOddsGrid& grid, py::handle origi
     check_shape(a, {-1}, fn, "angles_deg");
     check_shape(r, {a.shape(0)}, fn, "ranges");
     check_finite(a, fn, "angles_deg");
-    return self.run(
+    return self.run(grid,
         [&](ScanInserter& ins) { return ins.insert_polar(grid, o, a.data(), r.data(), a.shape(0), max_range); });
 }
 
@@ -95,7 +98,7 @@ InsertStats insert_scan_endpoints(BoundInserter& self, LogOddsGrid& grid, py::ha
     check_shape(e, {-1, 2}, fn, "endpoints");
     check_finite(e, fn, "endpoints");
     const Eigen::Map<const Points2> pts(e.data(), e.shape(0), 2);
-    return self.run([&](ScanInserter& ins) { return ins.insert_endpoints(grid, o, pts, max_range); });
+    return self.run(grid, [&](ScanInserter& ins) { return ins.insert_endpoints(grid, o, pts, max_range); });
 }
 
 InsertStats insert_scans(BoundInserter& self, LogOddsGrid& grid, py::handle origins, py::handle angles_deg,
@@ -110,7 +113,7 @@ InsertStats insert_scans(BoundInserter& self, LogOddsGrid& grid, py::handle orig
     check_finite(o, fn, "origins");
     check_finite(a, fn, "angles_deg");
     const Eigen::Map<const Points2> os(o.data(), o.shape(0), 2);
-    return self.run(
+    return self.run(grid,
         [&](ScanInserter& ins) { return ins.insert_scans(grid, os, a.data(), r.data(), a.shape(1), max_range); });
 }
 
@@ -127,7 +130,7 @@ InsertStats insert_endpoint_scans(BoundInserter& self, LogOddsGrid& grid, py::ha
     check_finite(e, fn, "endpoints");
     const Eigen::Map<const Points2> os(o.data(), o.shape(0), 2), es(e.data(), e.shape(0), 2);
     const Eigen::Map<const Offsets> offs(off.data(), off.shape(0));
-    return self.run([&](ScanInserter& ins) { return ins.insert_endpoint_scans(grid, os, es, offs, max_range); });
+    return self.run(grid, [&](ScanInserter& ins) { return ins.insert_endpoint_scans(grid, os, es, offs, max_range); });
 }
 
 constexpr const char* kModeDoc =
