@@ -1,6 +1,8 @@
 # gridnav: the two commands of the README, and what they need.
 #   make run   - install what is missing, then run the canonical scenario into out/
 #   make test  - install what is missing, then the C++ tests (ctest) and the Python tests (pytest)
+#   make sanitize - the C++ tests and a subset of the Python tests on a build with AddressSanitizer
+#                and UndefinedBehaviorSanitizer (build/asan-cpp, build/asan-py); any report fails it
 #   make bench - the benchmarks (not part of the tests)
 #   make report - install what is missing, then write the report (report.md, report.html) into report/
 # Everything installs itself: Debian packages with apt-get, Python packages with pip into .venv.
@@ -15,7 +17,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # (python3.X-dev, which python3-dev depends on).
 export PYTHON_HEADERS_CHECK := import os, sys, sysconfig; sys.exit(not os.path.exists(os.path.join(sysconfig.get_paths()["include"], "Python.h")))
 
-.PHONY: run test bench report deps cpp-test py-test stubs clean
+.PHONY: run test sanitize bench report deps cpp-test py-test stubs clean
 .DEFAULT_GOAL := run
 
 run: $(VENV)/.installed
@@ -59,6 +61,44 @@ cpp-test: build/cpp/.configured
 
 py-test: $(VENV)/.installed
 	$(PY) -m pytest -q
+
+# make sanitize: the same sources built with -fsanitize=address,undefined (CMake's GRIDNAV_SANITIZE),
+# in their own build directories. -O1 keeps the instrumented tests fast, -g1 gives the reports file and
+# line, and without NDEBUG Eigen's own index checks are on too.
+SANITIZE_CXX     ?= g++
+SANITIZE_DEFINES := GRIDNAV_SANITIZE=ON CMAKE_CXX_COMPILER=$(SANITIZE_CXX)
+SANITIZE_OPT     := -O1 -g1
+SANITIZE_SITE    := build/asan-py/site
+# The Python tests of the C++ underneath: mapping and ray casting, the planners, and the readers whose
+# data goes through the core. Python itself is not instrumented, so the compiler's libasan must be
+# loaded first (LD_PRELOAD), and libstdc++ with it, or ASan cannot intercept C++ throws (python does
+# not link libstdc++). detect_leaks=0: CPython keeps its interned objects and arenas until exit by
+# design, and LeakSanitizer would report those, not gridnav's; the C++ tests run with leak checks.
+SANITIZE_PYTESTS := tests/test_api.py tests/test_scan_inserter.py tests/test_canonical_mapping.py \
+                    tests/test_planners.py tests/test_core_planning_api.py tests/test_planning.py \
+                    tests/test_carmen_reader.py tests/test_carmen_mapping.py tests/test_ros_bag.py \
+                    tests/test_ros_map.py tests/test_saved_map.py tests/test_concurrency.py
+SANITIZE_RUNTIME = LD_PRELOAD="$$($(SANITIZE_CXX) -print-file-name=libasan.so) $$($(SANITIZE_CXX) -print-file-name=libstdc++.so)"
+SANITIZE_UBSAN :=  print_stacktrace=1:halt_on_error=1
+
+build/asan-cpp/.configured: build/.apt-done CMakeLists.txt Makefile
+	cmake -S . -B build/asan-cpp -DGRIDNAV_BUILD_TESTS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo $(addprefix -D,$(SANITIZE_DEFINES)) \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(SANITIZE_OPT)"
+	touch $@
+
+# --capture=sys: pytest leaves file descriptor 2 alone, so that a sanitizer's report (written there
+# just before it aborts the process) is seen.
+sanitize: build/asan-cpp/.configured $(VENV)/.installed
+	cmake --build build/asan-cpp -j$(JOBS)
+	cd build/asan-cpp && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=$(SANITIZE_UBSAN) ctest --output-on-failure
+	$(PY) -m pip install -q scikit-build-core pybind11
+	$(PY) -m pip install -q --no-deps --no-build-isolation --upgrade --target $(SANITIZE_SITE) \
+	  -Cbuild-dir=build/asan-py/build -Ccmake.build-type=RelWithDebInfo $(addprefix -Ccmake.define.,$(SANITIZE_DEFINES)) \
+	  "-Ccmake.define.CMAKE_CXX_FLAGS_RELWITHDEBINFO=$(SANITIZE_OPT)" .
+	PYTHONPATH=$(SANITIZE_SITE) $(SANITIZE_RUNTIME) $(PY) -c \
+	  'import gridnav._core as c, sys; sys.exit(0 if "$(SANITIZE_SITE)" in c.__file__ else "not the sanitized build: " + c.__file__)'
+	PYTHONPATH=$(SANITIZE_SITE) $(SANITIZE_RUNTIME) ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=$(SANITIZE_UBSAN) \
+	  $(PY) -m pytest -q -p no:cacheprovider --capture=sys $(SANITIZE_PYTESTS)
 
 # What only the benchmark executables need (header-only): nlohmann-json writes their JSON lines,
 # CLI11 parses their command lines. Installed like APT_PACKAGES, only when one is missing.

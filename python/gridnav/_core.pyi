@@ -83,6 +83,9 @@ class LogOddsGrid:
     """
     Dense 2D log-odds occupancy map (float32, row-major, indexed [iy, ix]).
     A cell is unknown while it equals the prior exactly.
+    Threads: any number of calls may read a grid at once, but an update (an insertion,
+    set_log_odds, set_clamping, reset) overlaps no other call on the same grid: the later
+    call raises RuntimeError instead of waiting. The log_odds view is not guarded.
     """
     def __init__(self, geometry: GridGeometry, prior_log_odds: typing.SupportsFloat | typing.SupportsIndex = 0.0, clamp_min: typing.SupportsFloat | typing.SupportsIndex = -20.0, clamp_max: typing.SupportsFloat | typing.SupportsIndex = 20.0) -> None:
         """
