@@ -78,8 +78,9 @@ SANITIZE_PYTESTS := tests/test_api.py tests/test_scan_inserter.py tests/test_can
                     tests/test_planners.py tests/test_core_planning_api.py tests/test_planning.py \
                     tests/test_carmen_reader.py tests/test_carmen_mapping.py tests/test_ros_bag.py \
                     tests/test_ros_map.py tests/test_saved_map.py tests/test_concurrency.py
-SANITIZE_RUNTIME = LD_PRELOAD="$$($(SANITIZE_CXX) -print-file-name=libasan.so) $$($(SANITIZE_CXX) -print-file-name=libstdc++.so)"
-SANITIZE_UBSAN :=  print_stacktrace=1:halt_on_error=1
+SANITIZE_UBSAN   := print_stacktrace=1:halt_on_error=1
+SANITIZE_PYENV    = PYTHONPATH=$(SANITIZE_SITE) ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=$(SANITIZE_UBSAN) \
+  LD_PRELOAD="$$($(SANITIZE_CXX) -print-file-name=libasan.so) $$($(SANITIZE_CXX) -print-file-name=libstdc++.so)"
 
 build/asan-cpp/.configured: build/.apt-done CMakeLists.txt Makefile
 	cmake -S . -B build/asan-cpp -DGRIDNAV_BUILD_TESTS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo $(addprefix -D,$(SANITIZE_DEFINES)) \
@@ -95,10 +96,9 @@ sanitize: build/asan-cpp/.configured $(VENV)/.installed
 	$(PY) -m pip install -q --no-deps --no-build-isolation --upgrade --target $(SANITIZE_SITE) \
 	  -Cbuild-dir=build/asan-py/build -Ccmake.build-type=RelWithDebInfo $(addprefix -Ccmake.define.,$(SANITIZE_DEFINES)) \
 	  "-Ccmake.define.CMAKE_CXX_FLAGS_RELWITHDEBINFO=$(SANITIZE_OPT)" .
-	PYTHONPATH=$(SANITIZE_SITE) $(SANITIZE_RUNTIME) $(PY) -c \
+	$(SANITIZE_PYENV) $(PY) -c \
 	  'import gridnav._core as c, sys; sys.exit(0 if "$(SANITIZE_SITE)" in c.__file__ else "not the sanitized build: " + c.__file__)'
-	PYTHONPATH=$(SANITIZE_SITE) $(SANITIZE_RUNTIME) ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=$(SANITIZE_UBSAN) \
-	  $(PY) -m pytest -q -p no:cacheprovider --capture=sys $(SANITIZE_PYTESTS)
+	$(SANITIZE_PYENV) $(PY) -m pytest -q -p no:cacheprovider --capture=sys $(SANITIZE_PYTESTS)
 
 # What only the benchmark executables need (header-only): nlohmann-json writes their JSON lines,
 # CLI11 parses their command lines. Installed like APT_PACKAGES, only when one is missing.
