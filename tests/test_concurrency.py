@@ -77,6 +77,89 @@ def world(canonical):
     return gridnav.build_world(canonical.world)
 
 
+# --- the long calls release the GIL ---
+
+
+SWITCH_S = 0.25
+
+
+def releases_the_gil(call, scales=range(10)):
+    """Whether a Python thread runs while ``call(k)`` (a C++ call whose work grows with 2**k) runs.
+
+    A counter thread increments a number every half millisecond, sleeping (GIL released) between.
+    With the interpreter's switch interval raised to SWITCH_S, a call that holds the GIL for less
+    than that cannot be interrupted, so the counter advances during it only if the call released the
+    GIL. The size doubles until the counter moves (a call too short for the other thread to be woken,
+    on a loaded machine) or a call lasts SWITCH_S / 2 without it moving (held: larger calls could be
+    interrupted by the switch interval itself)."""
+    counter, stop = [0], threading.Event()
+
+    def count():
+        while not stop.is_set():
+            counter[0] += 1
+            time.sleep(0.0005)
+
+    old_switch = sys.getswitchinterval()
+    sys.setswitchinterval(SWITCH_S)
+    thread = threading.Thread(target=count)
+    thread.start()
+    try:
+        for k in scales:
+            time.sleep(0.002)  # let the counter take the GIL and give it back: a forced switch is SWITCH_S away
+            before, started = counter[0], time.perf_counter()
+            call(k)
+            if counter[0] != before:
+                return True
+            if time.perf_counter() - started > SWITCH_S / 2:
+                return False
+        return False
+    finally:
+        stop.set()
+        thread.join()
+        sys.setswitchinterval(old_switch)
+
+
+def movingai_map(tmp_path, side):
+    path = tmp_path / f"open_{side}.map"
+    rows = "\n".join(("." * (side - 1) + "@") for _ in range(side))
+    path.write_text(f"type octile\nheight {side}\nwidth {side}\nmap\n{rows}\n")
+    return path
+
+
+def test_every_long_call_releases_the_gil(world, tmp_path):
+    rng = np.random.default_rng(8)
+    origins, angles, ranges = random_scans(world, rng, scans=100)
+    fan = _core.BeamFan(angles.shape[1], 360.0 / angles.shape[1], MAX_RANGE)
+    poses = np.column_stack([origins, rng.uniform(0, 360, len(origins))])
+    mapped = _core.LogOddsGrid(world.geometry)
+    _core.insert_scans(mapped, _core.SensorModel(), origins, angles, ranges, MAX_RANGE)
+    big_map = movingai_map(tmp_path, 512)
+    tiled = lambda k, a: np.tile(a, (2**k, 1))  # noqa: E731
+    calls = {
+        "insert_scans": lambda k: _core.insert_scans(_core.LogOddsGrid(world.geometry), _core.SensorModel(),
+                                                     tiled(k, origins), tiled(k, angles), tiled(k, ranges), MAX_RANGE),
+        "ScanInserter.insert_scans": lambda k: _core.ScanInserter(_core.SensorModel()).insert_scans(
+            _core.LogOddsGrid(world.geometry), tiled(k, origins), tiled(k, angles), tiled(k, ranges), MAX_RANGE),
+        "BeamFan.simulate_many": lambda k: fan.simulate_many(world, tiled(k, poses)),
+        "RrtPlanner.plan": lambda k: gridnav.RrtPlanner(world, planner="rrt-star", seed=1, max_iterations=500 * 2**k,
+                                                        time_limit=math.inf).plan(START, GOAL),
+        "any_angle_optimum": lambda k: [_core.any_angle_optimum(world, START, GOAL) for _ in range(2**k)][-1],
+        "distance_transform": lambda k: [_core.distance_transform(world) for _ in range(2**k)][-1],
+        "inflate_obstacles": lambda k: _core.inflate_obstacles(world, 0.5 * 2**k),
+        "OccupancyGrid.from_log_odds": lambda k: [_core.OccupancyGrid.from_log_odds(mapped) for _ in range(2**k)][-1],
+        "LogOddsGrid.probabilities": lambda k: [mapped.probabilities() for _ in range(2**k)][-1],
+        "read_movingai_map": lambda k: [_core.read_movingai_map(big_map) for _ in range(2**k)][-1],
+    }
+    held = [name for name, call in calls.items() if not releases_the_gil(call)]
+    assert held == []
+
+
+def test_a_call_that_holds_the_gil_is_detected(world):
+    """The check above can fail: segment_is_free holds the GIL (it is short), and the counter never
+    moves during it, at any size up to SWITCH_S / 2."""
+    assert not releases_the_gil(lambda k: [_core.segment_is_free(world, START, GOAL) for _ in range(2**k)])
+
+
 # --- separate grids and planners in threads: the serial results ---
 
 
@@ -121,8 +204,9 @@ def test_planning_in_threads_gives_the_serial_paths_and_trees(world):
 def test_a_second_insertion_into_a_grid_being_updated_raises_and_writes_nothing(world):
     """Thread A inserts a long batch into the grid; the main thread meanwhile keeps inserting an empty
     batch (which would change nothing) into the same grid until A ends. At least one of those must
-    be refused while A holds the grid. Should A end before the main thread ever ran (a starved
-    machine), the batch is doubled and the round repeated, so the test cannot flake on timing."""
+    be refused while A holds the grid (A itself retries should a probe hold the grid as it starts).
+    Should A end before the main thread ever ran (a starved machine), the batch is doubled and the
+    round repeated, so the test cannot flake on timing."""
     rng = np.random.default_rng(3)
     origins, angles, ranges = random_scans(world, rng, scans=200)
     empty = (np.zeros((0, 2)), np.zeros((0, angles.shape[1])), np.zeros((0, angles.shape[1])))
