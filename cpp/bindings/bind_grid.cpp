@@ -89,11 +89,13 @@ void bind_grid(py::module_& m) {
                  py::array_t<long long> out({n, static_cast<py::ssize_t>(2)});
                  long long* o = out.mutable_data();
                  const double* in = p.data();
-                 py::gil_scoped_release release;
-                 for (py::ssize_t i = 0; i < n; ++i) {
-                     const Cell c = g.world_to_cell(in[2 * i], in[2 * i + 1]);
-                     o[2 * i] = c.ix;
-                     o[2 * i + 1] = c.iy;
+                 {
+                     py::gil_scoped_release release;  // scoped: `out` is a Python object, returned with the GIL
+                     for (py::ssize_t i = 0; i < n; ++i) {
+                         const Cell c = g.world_to_cell(in[2 * i], in[2 * i + 1]);
+                         o[2 * i] = c.ix;
+                         o[2 * i + 1] = c.iy;
+                     }
                  }
                  return out;
              },
