@@ -163,7 +163,8 @@ void bind_insertion(py::module_& m) {
         "Inserts scans into LogOddsGrids with one sensor model and mode, keeping its working memory\n"
         "between calls (what the module functions of the same names do with a fresh one). Every call\n"
         "validates all of its input before the first update, releases the GIL, and returns InsertStats.\n"
-        "One inserter serves one call at a time; calls from several threads take turns.");
+        "One inserter serves one call at a time; calls from several threads take turns. Two calls into\n"
+        "the same grid at once are refused instead (RuntimeError, see LogOddsGrid).");
     cls.def(py::init([](const SensorModel& model, const std::string& mode) {
                 return std::make_unique<BoundInserter>(model, mode, "ScanInserter");
             }),
