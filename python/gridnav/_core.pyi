@@ -293,7 +293,8 @@ class ScanInserter:
     Inserts scans into LogOddsGrids with one sensor model and mode, keeping its working memory
     between calls (what the module functions of the same names do with a fresh one). Every call
     validates all of its input before the first update, releases the GIL, and returns InsertStats.
-    One inserter serves one call at a time; calls from several threads take turns.
+    One inserter serves one call at a time; calls from several threads take turns. Two calls into
+    the same grid at once are refused instead (RuntimeError, see LogOddsGrid).
     """
     def __init__(self, model: SensorModel, mode: str = 'per-scan') -> None:
         """
