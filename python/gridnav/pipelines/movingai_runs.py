@@ -1,0 +1,202 @@
+"""A MovingAI sweep: the chosen queries of a ``.scen`` file, each with every planner and seed, on its
+``.map``, and each query's exact any-angle optimum, as the tasks of ``gridnav.pipelines.sweep_engine``.
+
+The queries. ``queries=None`` takes all of them; ``queries=N`` takes N spread evenly over the
+scenario's buckets: the queries sorted by bucket (then by their order in the file), and of those the
+first, the last and N - 2 evenly between.
+
+The runs. Each run plans with the core's RrtPlanner on the map as read (``read_movingai_map``: a
+query's cells are its points), with PlannerSettings' defaults except the distances (step, goal
+radius), which scale with the map's larger side as on any map file (``scaled_distances``). A run's
+result depends only on its map, query, planner, settings and seed, wherever it runs, as long as it
+ends on its sample budget or its first solution rather than on the clock (a run that hits its time
+limit has drawn as many samples as the machine allowed).
+
+The two optimums. The ``.scen`` file gives the shortest 8-connected path (octile moves, no corner
+cutting); an any-angle path (every planner's here) can be shorter than it, down to the exact
+any-angle optimum (``any_angle_optimum``), which the sweep computes once per query. Both ratios are
+reported: over the octile optimum a good any-angle path scores below 1.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from gridnav import _core
+from gridnav.config.movingai_sweep import MovingAISweep
+from gridnav.pipelines.map_planning import scaled_distances
+from gridnav.pipelines.planning import RrtPlanner, shortest_path
+from gridnav.pipelines.sweep_engine import CrashOnce, Progress, SweepOutcome, SweepTask, run_sweep
+from gridnav.sources.world import check_point_free
+
+
+@dataclass(frozen=True)
+class MovingAIQuery:
+    """One chosen query: its index in the scenario file (0 = the first query line), bucket, start and
+    goal (cells, which are points of the map's frame) and the file's octile optimum."""
+
+    index: int
+    bucket: int
+    start: tuple[float, float]
+    goal: tuple[float, float]
+    octile_optimum: float
+
+
+@dataclass(frozen=True)
+class RunTask:
+    """What a worker needs for one run (picklable, small): the map file and one query, planner, seed."""
+
+    map_file: str
+    query: MovingAIQuery
+    settings: dict[str, Any]  # PlannerSettings' fields, planner and seed included
+
+
+@dataclass(frozen=True)
+class OptimumTask:
+    map_file: str
+    query: MovingAIQuery
+
+
+@functools.lru_cache(maxsize=8)
+def _map(path: str) -> _core.OccupancyGrid:
+    """A worker reads each map once."""
+    return _core.read_movingai_map(path)
+
+
+def chosen_queries(queries: list[_core.MovingAIQuery], count: int | None) -> list[int]:
+    """The indices of the queries a sweep runs, in file order (see the module's docstring)."""
+    if count is None:
+        return list(range(len(queries)))
+    if count > len(queries):
+        raise ValueError(f"queries: {count} asked for, the scenario has {len(queries)}")
+    by_bucket = sorted(range(len(queries)), key=lambda i: (queries[i].bucket, i))
+    picks = np.round(np.linspace(0, len(queries) - 1, count)).astype(int) if count > 1 else np.array([0])
+    return sorted(by_bucket[i] for i in picks)
+
+
+def read_sweep_queries(map_file: Path, scenario_file: Path, count: int | None) -> tuple[_core.OccupancyGrid, list[MovingAIQuery]]:
+    """The map and the chosen queries, checked before any run: the scenario's map size must be the
+    map's, and every start and goal a free cell. Raises OSError or ValueError naming the file."""
+    grid = _core.read_movingai_map(str(map_file))
+    lines = _core.read_movingai_scenario(str(scenario_file))
+    if not lines:
+        raise ValueError(f"{scenario_file}: the scenario has no queries")
+    g = grid.geometry
+    chosen = []
+    for i in chosen_queries(lines, count):
+        q = lines[i]
+        if (q.map_width, q.map_height) != (g.width, g.height):
+            raise ValueError(f"{scenario_file}: query {i} is for a {q.map_width} x {q.map_height} map "
+                             f"({q.map}), {map_file} is {g.width} x {g.height}")
+        for what, point in (("start", q.start), ("goal", q.goal)):
+            check_point_free(grid, *point, f"{scenario_file}: query {i}'s {what}")
+        chosen.append(MovingAIQuery(i, q.bucket, tuple(map(float, q.start)), tuple(map(float, q.goal)),
+                                    float(q.octile_length)))
+    return grid, chosen
+
+
+def run_key(map_name: str, query: int, planner: str, seed: int) -> str:
+    return f"run_{_safe(map_name)}_q{query}_{planner}_s{seed}"
+
+
+def optimum_key(map_name: str, query: int) -> str:
+    return f"optimum_{_safe(map_name)}_q{query}"
+
+
+def _safe(name: str) -> str:
+    return "".join(c if c.isalnum() or c in "._-" else "-" for c in name)
+
+
+def sweep_tasks(map_file: Path, grid: _core.OccupancyGrid, queries: list[MovingAIQuery],
+                sweep: MovingAISweep) -> list[SweepTask]:
+    """The optimum of each query, then every (query, planner, seed) run, as SweepTasks."""
+    name = map_file.name
+    scaled = scaled_distances(grid.geometry)
+    tasks = [SweepTask(optimum_key(name, q.index), query_optimum, OptimumTask(str(map_file), q)) for q in queries]
+    for q in queries:
+        for planner in sweep.planners:
+            for seed in sweep.seed_list:
+                settings = sweep.planner_settings(planner, seed, scaled).model_dump()
+                tasks.append(SweepTask(run_key(name, q.index, planner, seed), run_query,
+                                       RunTask(str(map_file), q, settings)))
+    return tasks
+
+
+def query_optimum(task: OptimumTask) -> dict[str, Any]:
+    """The exact any-angle optimum of one query: length (inf without a path) and vertices."""
+    length, path = shortest_path(_map(task.map_file), task.query.start, task.query.goal)
+    return {"query": task.query.index, "length": length if np.isfinite(length) else None,
+            "path": path.tolist()}
+
+
+def run_query(task: RunTask) -> dict[str, Any]:
+    """One planner run on one query: the record of the results files (see io/movingai_results)."""
+    grid = _map(task.map_file)
+    q = task.query
+    result = RrtPlanner(grid, **task.settings).plan(q.start, q.goal)
+    return {
+        "map": Path(task.map_file).name, "query": q.index, "bucket": q.bucket,
+        "planner": task.settings["planner"], "seed": task.settings["seed"],
+        "start": list(q.start), "goal": list(q.goal),
+        "success": bool(result.solved),
+        "path_length": float(result.path_length) if result.solved else None,
+        "octile_optimum": q.octile_optimum,
+        "time_to_first_solution_s": float(result.time_to_first_solution_s) if result.solved else None,
+        "final_time_s": float(result.elapsed_s),
+        "iterations": int(result.iterations), "tree_size": int(result.tree_size) + len(result.goal_nodes),
+        "stop_reason": result.stop_reason,
+        "settings": task.settings,
+        "improvements": result.improvements.tolist(),
+        "path": result.path.tolist(),
+    }
+
+
+@dataclass
+class MovingAISweepResult:
+    """runs: the run records in task order (query, planner, seed); optimums: query index -> the
+    any-angle optimum's record; outcome: how the sweep ran (resumed, retried, failed tasks)."""
+
+    map_file: Path
+    scenario_file: Path
+    sweep: MovingAISweep
+    queries: list[MovingAIQuery]
+    runs: list[dict[str, Any]]
+    optimums: dict[int, dict[str, Any]]
+    outcome: SweepOutcome
+    total_tasks: int
+
+
+def run_movingai_sweep(map_file: Path, scenario_file: Path, sweep: MovingAISweep, journal: Path, *,
+                       serial: bool = False, scheduler: str | None = None, workers: int | None = None,
+                       progress: Callable[[Progress], None] | None = None,
+                       crash_once: CrashOnce | None = None) -> MovingAISweepResult:
+    """Read and check the map and the queries, then run every task not yet in ``journal`` (see
+    ``run_sweep`` for where). The any-angle optimum joins each run record (None without a path)."""
+    grid, queries = read_sweep_queries(map_file, scenario_file, sweep.queries)
+    tasks = sweep_tasks(map_file, grid, queries, sweep)
+    outcome = run_sweep(tasks, journal, serial=serial, scheduler=scheduler, workers=workers, progress=progress,
+                        crash_once=crash_once)
+    optimums = {q.index: outcome.results[optimum_key(map_file.name, q.index)] for q in queries
+                if optimum_key(map_file.name, q.index) in outcome.results}
+    runs = []
+    for task in tasks:
+        record = outcome.results.get(task.key)
+        if task.function is run_query and record is not None:
+            optimum = optimums.get(record["query"])
+            runs.append({**record, "any_angle_optimum": None if optimum is None else optimum["length"]})
+    return MovingAISweepResult(map_file, scenario_file, sweep, queries, runs, optimums, outcome, len(tasks))
+
+
+def replan(map_file: Path, record: dict[str, Any]) -> _core.PlannerResult:
+    """The run of ``record`` again, in this process, for its tree (the records keep only the path)."""
+    return RrtPlanner(_map(str(map_file)), **record["settings"]).plan(tuple(record["start"]), tuple(record["goal"]))
+
+
+__all__ = ["MovingAIQuery", "MovingAISweepResult", "run_movingai_sweep", "OptimumTask", "RunTask", "chosen_queries", "optimum_key", "query_optimum",
+           "read_sweep_queries", "replan", "run_key", "run_query", "sweep_tasks"]
