@@ -55,13 +55,13 @@ class SweepOutcome:
     """results: key -> the task's result, for every task done (this run or a run before, from the
     journal). resumed: the keys found done in the journal. retried: key -> how often the task was
     on a worker that died (and was run again). failed: key -> the error of a task that failed.
-    where: "this process", "a local cluster of N workers" or "the cluster at ADDRESS"."""
+    where: "in this process", "on a local cluster of N workers" or "on the cluster at ADDRESS"."""
 
     results: dict[str, Any] = field(default_factory=dict)
     resumed: list[str] = field(default_factory=list)
     retried: dict[str, int] = field(default_factory=dict)
     failed: dict[str, str] = field(default_factory=dict)
-    where: str = "this process"
+    where: str = "in this process"
     workers: int = 1
     elapsed_s: float = 0.0
 
@@ -183,7 +183,7 @@ def _run_on_cluster(todo: Sequence[SweepTask], journal: Path, outcome: SweepOutc
         workers = workers if workers is not None else (os.cpu_count() or 1)
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
                                silence_logs=logging.ERROR)
-        outcome.where = f"a local cluster of {workers} workers"
+        outcome.where = f"on a local cluster of {workers} workers"
     try:
         try:
             client = Client(cluster if cluster is not None else scheduler, timeout="10s")
@@ -191,7 +191,7 @@ def _run_on_cluster(todo: Sequence[SweepTask], journal: Path, outcome: SweepOutc
             raise OSError(f"scheduler: cannot reach {scheduler}: {exc}") from None
         with client:
             if cluster is None:
-                outcome.where = f"the cluster at {scheduler}"
+                outcome.where = f"on the cluster at {scheduler}"
             outcome.workers = len(client.scheduler_info(n_workers=-1)["workers"])
             futures = {}
             for task in todo:

@@ -1,0 +1,155 @@
+"""``gridnav movingai MAP SCEN --out DIR``: a MovingAI benchmark sweep, every chosen query with every
+planner and seed, on a local cluster of worker processes (``--workers N``, default the core count),
+on an existing ``dask.distributed`` cluster (``--scheduler ADDRESS``) or in this process
+(``--serial``); the files of ``gridnav.io.movingai_results`` and ``plan.png``.
+
+Every argument is checked, and the map and the queries read, before any work starts: a mistake is
+one line ``gridnav movingai: ...`` and exit code 2. Run again with the same ``--out``, the sweep
+runs only what is not done yet (``DIR/journal``). Exit code 1 when a task failed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from datetime import datetime, timezone
+from pathlib import Path
+
+from gridnav.cli.common import add_schema_options, option_name, say
+from gridnav.cli.sweep_progress import SweepProgress
+from gridnav.config import PLANNER_TITLES, PLANNERS, PlannerSettings
+from gridnav.config.errors import suggestion
+from gridnav.config.movingai_sweep import DEFAULT_PLANNERS, SWEEP_SETTINGS, MovingAISweep
+from gridnav.config.planner_settings import validated
+from gridnav.io.mapping_files import save_figure
+from gridnav.io.movingai_results import write_movingai_results
+from gridnav.pipelines.movingai_runs import MovingAISweepResult, read_sweep_queries, replan, run_movingai_sweep
+
+COMMAND = "movingai"
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(COMMAND, help="a MovingAI benchmark sweep: runs.csv, paths.json, summary, OMPL logs, plan.png",
+                       description="Run the chosen queries of a MovingAI scenario with each planner and seed on "
+                                   "the map, on a local cluster of worker processes (default), an existing "
+                                   "dask.distributed cluster (--scheduler) or in this process (--serial). Writes "
+                                   "DIR/runs.csv, DIR/paths.json, DIR/summary.json, DIR/summary.md, "
+                                   "DIR/ompl/*.log (OMPL benchmark logs, one a query), DIR/sweep.json and "
+                                   "DIR/plan.png. The distances (--step, --goal-radius) default to the schema's "
+                                   "scaled to the map's larger side over 1000. Run again with the same --out, "
+                                   "only what is not done yet runs.")
+    p.add_argument("map", type=Path, metavar="MAP", help="the MovingAI .map file")
+    p.add_argument("scenario", type=Path, metavar="SCEN", help="its .scen file")
+    p.add_argument("--out", type=Path, required=True, help="folder for the results (and the journal of the sweep)")
+    p.add_argument("--queries", default="all", metavar="N|all",
+                   help="how many queries, spread evenly over the buckets (default: all)")
+    p.add_argument("--planners", default=",".join(DEFAULT_PLANNERS), metavar="P,P,...",
+                   help=f"the planners, comma-separated, of {', '.join(PLANNERS)} (default: %(default)s)")
+    p.add_argument("--seeds", type=int, default=None, metavar="K",
+                   help=f"runs per planner and query (default: {MovingAISweep.model_fields['seeds'].default})")
+    p.add_argument("--first-seed", type=int, default=None, metavar="S",
+                   help="the first run's seed; the others follow it (default: 1)")
+    add_schema_options(p, PlannerSettings, SWEEP_SETTINGS)
+    where = p.add_mutually_exclusive_group()
+    where.add_argument("--serial", action="store_true", help="run every task in this process, one after the other")
+    where.add_argument("--workers", type=int, default=None, metavar="N",
+                       help="worker processes of the local cluster (default: the core count)")
+    where.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                       help="the address of a running dask.distributed scheduler, e.g. tcp://host:8786")
+    p.set_defaults(func=run)
+
+
+def _queries(text: str) -> int | None:
+    if text == "all":
+        return None
+    try:
+        return int(text)
+    except ValueError:
+        raise ValueError(f"--queries: expected a count or 'all', got {text!r}") from None
+
+
+def _planners(text: str) -> tuple[str, ...]:
+    names = tuple(n.strip() for n in text.split(","))
+    for name in names:
+        if name not in PLANNERS:
+            raise ValueError(f"--planners: unknown planner {name!r}{suggestion(name, PLANNERS)} "
+                             f"(the planners are {', '.join(PLANNERS)})")
+    return names
+
+
+def sweep_from(args: argparse.Namespace) -> MovingAISweep:
+    """The sweep the command line asks for; ValueError naming the option otherwise."""
+    settings = {n: getattr(args, n) for n in SWEEP_SETTINGS if getattr(args, n) is not None}
+    validated(PlannerSettings, settings, "command line", option_name)
+    data = {"queries": _queries(args.queries), "planners": _planners(args.planners), "settings": settings}
+    data.update({k: v for k, v in (("seeds", args.seeds), ("first_seed", args.first_seed)) if v is not None})
+    return validated(MovingAISweep, data, "command line", option_name)
+
+
+def check_arguments(args: argparse.Namespace) -> MovingAISweep:
+    """Everything that can be checked before the work: the options, the files, the output folder."""
+    sweep = sweep_from(args)
+    if args.workers is not None and args.workers < 1:
+        raise ValueError(f"--workers: must be at least 1, got {args.workers}")
+    if args.out.exists() and not args.out.is_dir():
+        raise ValueError(f"--out: {args.out} exists and is not a folder")
+    read_sweep_queries(args.map, args.scenario, sweep.queries)
+    return sweep
+
+
+def write_picture(result: MovingAISweepResult, out: Path) -> Path | None:
+    """plan.png: the longest query (by its octile optimum), the first planner of --planners, the first seed, planned
+    again here for its tree."""
+    from gridnav import _core
+    from gridnav.viz.movingai_figure import movingai_run_figure
+
+    if not result.runs:
+        return None
+    longest = max(result.queries, key=lambda q: (q.octile_optimum, -q.index))
+    first = [r for r in result.runs if r["query"] == longest.index]
+    if not first:
+        return None
+    record = first[0]
+    optimum = result.optimums.get(longest.index)
+    grid = _core.read_movingai_map(str(result.map_file))
+    figure = movingai_run_figure(grid, record, replan(result.map_file, record),
+                                 None if optimum is None else optimum["path"], result.map_file.name)
+    path = out / "plan.png"
+    save_figure(figure, path)
+    return path
+
+
+def run(args: argparse.Namespace) -> int:
+    try:
+        sweep = check_arguments(args)
+    except (ValueError, OSError) as exc:
+        print(f"gridnav {COMMAND}: {exc}", file=sys.stderr)
+        return 2
+    started = datetime.now(timezone.utc)
+    count = "all" if sweep.queries is None else str(sweep.queries)
+    where = ("in this process" if args.serial else f"on the cluster at {args.scheduler}" if args.scheduler
+             else f"on a local cluster of {args.workers or os.cpu_count() or 1} workers")
+    say(f"{COMMAND}: {args.map.name}: queries {count} x {len(sweep.planners)} planners "
+        f"({', '.join(PLANNER_TITLES[p] for p in sweep.planners)}) x {sweep.seeds} seeds, {where}")
+    progress = SweepProgress(COMMAND)
+    try:
+        result = run_movingai_sweep(args.map, args.scenario, sweep, args.out / "journal", serial=args.serial,
+                                    scheduler=args.scheduler, workers=args.workers, progress=progress)
+    except (ValueError, OSError) as exc:
+        progress.close()
+        print(f"gridnav {COMMAND}: {exc}", file=sys.stderr)
+        return 2
+    progress.close()
+    o = result.outcome
+    write_movingai_results(result, args.out, started)
+    picture = write_picture(result, args.out)
+    retried = ", ".join(f"{k} ({n}x)" for k, n in o.retried.items()) or "none"
+    say(f"{COMMAND}: {result.total_tasks} tasks ({len(result.runs)} runs, {len(result.queries)} optimums) "
+        f"{o.where}, {o.elapsed_s:.2f} s; resumed from the journal {len(o.resumed)}, failed {len(o.failed)}, "
+        f"on a worker that died and run again: {retried}")
+    for key, message in o.failed.items():
+        say(f"{COMMAND}: failed: {key}: {message}")
+    sys.stdout.write((args.out / "summary.md").read_text())
+    say(f"{COMMAND}: files in {args.out}/" + ("" if picture else " (no plan.png: no run done)"))
+    return 1 if o.failed else 0
