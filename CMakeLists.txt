@@ -98,6 +98,13 @@ if(GRIDNAV_BUILD_TESTS)
   target_link_libraries(gridnav_tests PRIVATE gridnav_core gridnav_ompl_adapter doctest::doctest
                         ${GRIDNAV_OCTOMAP_TARGETS} ${GRIDNAV_OMPL_TARGET})
   add_test(NAME gridnav_tests COMMAND gridnav_tests)
+  # A log of OMPL's own ompl::tools::Benchmark on a trivial problem: the reference that
+  # tests/test_ompl_benchmark_log.py compares the structure of gridnav's OMPL benchmark logs with.
+  add_executable(gridnav_ompl_reference_log tests/ompl_reference/write_ompl_benchmark_log.cpp)
+  target_link_libraries(gridnav_ompl_reference_log PRIVATE Eigen3::Eigen ${GRIDNAV_OMPL_TARGET})
+  target_compile_options(gridnav_ompl_reference_log PRIVATE -Wall -Wextra)
+  add_test(NAME ompl_reference_log
+           COMMAND gridnav_ompl_reference_log ${CMAKE_CURRENT_BINARY_DIR}/ompl_reference_benchmark.log)
 endif()
 
 # The benchmark executables driven by `make bench` (benchmarks/run_all.py); not part of the tests.

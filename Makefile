@@ -11,7 +11,7 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 JOBS   ?= 2
-APT_PACKAGES := libeigen3-dev liboctomap-dev libompl-dev doctest-dev
+APT_PACKAGES := libeigen3-dev liboctomap-dev libompl-dev doctest-dev ompl-demos
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # pybind11 builds against the headers of the Python it builds for; Debian ships them apart
 # (python3.X-dev, which python3-dev depends on).

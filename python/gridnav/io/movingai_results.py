@@ -37,12 +37,14 @@ CSV_COLUMNS = ("map", "query", "bucket", "planner", "seed", "success", "path_len
                "any_angle_optimum", "length_over_octile", "length_over_any_angle", "time_to_first_solution_s",
                "final_time_s", "iterations", "tree_size", "stop_reason")
 # What a log's run holds (names and types as OMPL's own logs have them where OMPL measures the same
-# thing), in OMPL's order: sorted by name.
+# thing), in OMPL's order: sorted by name. ompl_benchmark_statistics.py makes each name a column of
+# its SQLite table with the spaces as underscores and no quotes: a name is words of letters only.
+# For the same reason an experiment's name and the version are one word each (it keeps the last).
 RUN_PROPERTIES = sorted([
     ("approximate solution", "BOOLEAN"), ("graph states", "INTEGER"), ("iterations", "INTEGER"),
     ("seed", "INTEGER"), ("solution length", "REAL"), ("solution segments", "INTEGER"), ("solved", "BOOLEAN"),
     ("status", "ENUM"), ("time", "REAL"), ("time to first solution", "REAL"),
-    ("length over octile optimum", "REAL"), ("length over any-angle optimum", "REAL"),
+    ("length over octile optimum", "REAL"), ("length over any angle optimum", "REAL"),
 ])
 # The anytime planners' progress: the best length after each improvement, as OMPL's RRT* logs it.
 PROGRESS_PROPERTIES = [("best cost", "REAL"), ("iterations", "INTEGER"), ("time", "REAL")]
@@ -136,7 +138,7 @@ def ompl_experiment(result: MovingAISweepResult, query: int, started: str) -> Be
                 "status": STATUS_EXACT_SOLUTION if r["success"] else STATUS_TIMEOUT, "time": r["final_time_s"],
                 "time to first solution": r["time_to_first_solution_s"],
                 "length over octile optimum": ratio(r["path_length"], r["octile_optimum"]),
-                "length over any-angle optimum": ratio(r["path_length"], optimum),
+                "length over any angle optimum": ratio(r["path_length"], optimum),
             }
             values.append([by_name[name] for name, _ in RUN_PROPERTIES])
         p = BenchmarkPlanner(f"gridnav_{planner}", common, RUN_PROPERTIES, values)
@@ -155,13 +157,13 @@ def ompl_experiment(result: MovingAISweepResult, query: int, started: str) -> Be
     machine = f"{platform.platform()}\n{platform.processor() or platform.machine()}"
     time_limit = max((r["settings"]["time_limit"] for r in runs), default=0.0)
     return BenchmarkExperiment(
-        name=f"{result.map_file.stem} query {query}", version=f"(gridnav {__version__})",
+        name=f"{result.map_file.stem}_q{query}", version=f"gridnav-{__version__}",
         host=socket.gethostname(), start=started, setup=setup, machine=machine, seed=seeds[0],
         time_limit_s=time_limit, memory_limit_mb=0.0, run_count=len(seeds),
         total_time_s=sum(r["final_time_s"] for r in runs), planners=planners,
         properties=[("map", "STRING", result.map_file.name), ("query", "INTEGER", query),
                     ("bucket", "INTEGER", q.bucket), ("octile optimum", "REAL", q.octile_optimum),
-                    ("any-angle optimum", "REAL", optimum)])
+                    ("any angle optimum", "REAL", optimum)])
 
 
 def ompl_log_name(map_file: Path, query: int) -> str:
