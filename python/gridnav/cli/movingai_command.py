@@ -24,7 +24,8 @@ from gridnav.config.movingai_sweep import DEFAULT_PLANNERS, SWEEP_SETTINGS, Movi
 from gridnav.config.planner_settings import validated
 from gridnav.io.mapping_files import save_figure
 from gridnav.io.movingai_results import write_movingai_results
-from gridnav.pipelines.movingai_runs import MovingAISweepResult, read_sweep_queries, replan, run_movingai_sweep
+from gridnav.pipelines.movingai_runs import MovingAISweepResult, prepare_movingai_sweep, replan, run_movingai_sweep
+from gridnav.pipelines.sweep_engine import check_journal
 
 COMMAND = "movingai"
 
@@ -88,13 +89,15 @@ def sweep_from(args: argparse.Namespace) -> MovingAISweep:
 
 
 def check_arguments(args: argparse.Namespace) -> MovingAISweep:
-    """Everything that can be checked before the work: the options, the files, the output folder."""
+    """Everything that can be checked before the work: the options, the files, the output folder and
+    the journal in it (of this sweep's settings, if any)."""
     sweep = sweep_from(args)
     if args.workers is not None and args.workers < 1:
         raise ValueError(f"--workers: must be at least 1, got {args.workers}")
     if args.out.exists() and not args.out.is_dir():
         raise ValueError(f"--out: {args.out} exists and is not a folder")
-    read_sweep_queries(args.map, args.scenario, sweep.queries)
+    _, tasks = prepare_movingai_sweep(args.map, args.scenario, sweep)
+    check_journal(tasks, args.out / "journal")
     return sweep
 
 

@@ -20,7 +20,9 @@ reported: over the octile optimum a good any-angle path scores below 1.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
+import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -118,14 +120,20 @@ def sweep_tasks(map_file: Path, grid: _core.OccupancyGrid, queries: list[MovingA
     """The optimum of each query, then every (query, planner, seed) run, as SweepTasks."""
     name = map_file.name
     scaled = scaled_distances(grid.geometry)
-    tasks = [SweepTask(optimum_key(name, q.index), query_optimum, OptimumTask(str(map_file), q)) for q in queries]
+    tasks = [SweepTask(optimum_key(name, q.index), query_optimum, OptimumTask(str(map_file), q),
+                       _fingerprint(name, q)) for q in queries]
     for q in queries:
         for planner in sweep.planners:
             for seed in sweep.seed_list:
                 settings = sweep.planner_settings(planner, seed, scaled).model_dump()
                 tasks.append(SweepTask(run_key(name, q.index, planner, seed), run_query,
-                                       RunTask(str(map_file), q, settings)))
+                                       RunTask(str(map_file), q, settings), _fingerprint(name, q, settings)))
     return tasks
+
+
+def _fingerprint(map_name: str, query: MovingAIQuery, settings: dict[str, Any] | None = None) -> str:
+    """What a task computes, as one string: the map's name, the query, the settings."""
+    return json.dumps({"map": map_name, "query": dataclasses.asdict(query), "settings": settings}, sort_keys=True)
 
 
 def query_optimum(task: OptimumTask) -> dict[str, Any]:
@@ -172,14 +180,20 @@ class MovingAISweepResult:
     total_tasks: int
 
 
+def prepare_movingai_sweep(map_file: Path, scenario_file: Path,
+                           sweep: MovingAISweep) -> tuple[list[MovingAIQuery], list[SweepTask]]:
+    """The chosen queries (checked, see read_sweep_queries) and the sweep's tasks."""
+    grid, queries = read_sweep_queries(map_file, scenario_file, sweep.queries)
+    return queries, sweep_tasks(map_file, grid, queries, sweep)
+
+
 def run_movingai_sweep(map_file: Path, scenario_file: Path, sweep: MovingAISweep, journal: Path, *,
                        serial: bool = False, scheduler: str | None = None, workers: int | None = None,
                        progress: Callable[[Progress], None] | None = None,
                        crash_once: CrashOnce | None = None) -> MovingAISweepResult:
     """Read and check the map and the queries, then run every task not yet in ``journal`` (see
     ``run_sweep`` for where). The any-angle optimum joins each run record (None without a path)."""
-    grid, queries = read_sweep_queries(map_file, scenario_file, sweep.queries)
-    tasks = sweep_tasks(map_file, grid, queries, sweep)
+    queries, tasks = prepare_movingai_sweep(map_file, scenario_file, sweep)
     outcome = run_sweep(tasks, journal, serial=serial, scheduler=scheduler, workers=workers, progress=progress,
                         crash_once=crash_once)
     optimums = {q.index: outcome.results[optimum_key(map_file.name, q.index)] for q in queries
@@ -198,5 +212,5 @@ def replan(map_file: Path, record: dict[str, Any]) -> _core.PlannerResult:
     return RrtPlanner(_map(str(map_file)), **record["settings"]).plan(tuple(record["start"]), tuple(record["goal"]))
 
 
-__all__ = ["MovingAIQuery", "MovingAISweepResult", "run_movingai_sweep", "OptimumTask", "RunTask", "chosen_queries", "optimum_key", "query_optimum",
+__all__ = ["MovingAIQuery", "MovingAISweepResult", "prepare_movingai_sweep", "run_movingai_sweep", "OptimumTask", "RunTask", "chosen_queries", "optimum_key", "query_optimum",
            "read_sweep_queries", "replan", "run_key", "run_query", "sweep_tasks"]

@@ -4,7 +4,8 @@ existing ``dask.distributed`` cluster, with a journal that makes an interrupted 
 A task is a key (unique in the sweep, a file name) and a picklable call ``function(argument)`` that
 returns JSON data. Each finished task is written at once to ``journal/<key>.json`` (atomically, by
 this process, not the workers, so that a remote cluster needs no shared folder); a sweep started
-again with the same journal runs only the tasks without an entry. A task's result depends only on
+again with the same journal runs only the tasks without an entry (and refuses a journal whose
+entries were computed with other settings). A task's result depends only on
 its argument (every random process is seeded from it), so where it runs does not change it.
 
 Retries. A worker that dies (a crash, the machine's out-of-memory killer) takes its running tasks
@@ -33,11 +34,13 @@ from gridnav.io.atomic import atomic_write
 @dataclass(frozen=True)
 class SweepTask:
     """One unit of work: ``function(argument)`` -> JSON data. ``key`` names it (letters, digits,
-    '.', '_', '-', as it names its journal file)."""
+    '.', '_', '-', as it names its journal file); ``fingerprint`` says what it computes (its
+    settings), so that a journal entry of the same key but other settings is never taken for it."""
 
     key: str
     function: Callable[[Any], Any]
     argument: Any
+    fingerprint: str = ""
 
 
 @dataclass(frozen=True)
@@ -86,8 +89,6 @@ def run_sweep(tasks: Sequence[SweepTask], journal: Path, *, serial: bool = False
     Raises ValueError for duplicate or unusable keys, a bad worker count, or conflicting choices;
     OSError when the scheduler cannot be reached.
     """
-    keys = [t.key for t in tasks]
-    _check_keys(keys)
     if serial and (scheduler is not None or workers is not None):
         raise ValueError("serial: a serial sweep takes no scheduler and no worker count")
     if scheduler is not None and workers is not None:
@@ -96,10 +97,11 @@ def run_sweep(tasks: Sequence[SweepTask], journal: Path, *, serial: bool = False
         raise ValueError(f"workers: must be at least 1, got {workers}")
     if crash_once is not None and serial:
         raise ValueError("crash_once: only on a cluster (in this process it would end the sweep)")
+    entries = check_journal(tasks, journal)
     journal.mkdir(parents=True, exist_ok=True)
     outcome = SweepOutcome()
-    outcome.results = {k: v for k, v in ((k, _read_entry(journal, k)) for k in keys) if v is not None}
-    outcome.resumed = [k for k in keys if k in outcome.results]
+    outcome.results = {k: e["result"] for k, e in entries.items() if e is not None}
+    outcome.resumed = [t.key for t in tasks if t.key in outcome.results]
     todo = [t for t in tasks if t.key not in outcome.results]
     started = time.perf_counter()
     if serial:
@@ -108,6 +110,18 @@ def run_sweep(tasks: Sequence[SweepTask], journal: Path, *, serial: bool = False
         _run_on_cluster(todo, journal, outcome, len(tasks), progress, scheduler, workers, crash_once)
     outcome.elapsed_s = time.perf_counter() - started
     return outcome
+
+
+def check_journal(tasks: Sequence[SweepTask], journal: Path) -> dict[str, dict[str, Any] | None]:
+    """Each task's journal entry (None: not done yet). Raises ValueError for duplicate or unusable
+    keys, and for a journal holding a task of the same key but another fingerprint (other settings)."""
+    _check_keys([t.key for t in tasks])
+    entries = {t.key: _read_entry(journal, t.key) for t in tasks}
+    other = [t.key for t in tasks if entries[t.key] is not None and entries[t.key]["fingerprint"] != t.fingerprint]
+    if other:
+        raise ValueError(f"journal: {journal} holds {len(other)} tasks of other settings (e.g. {other[0]}); "
+                         f"use a new folder, or remove it to start again")
+    return entries
 
 
 def _check_keys(keys: list[str]) -> None:
@@ -124,16 +138,17 @@ def _entry_path(journal: Path, key: str) -> Path:
     return journal / f"{key}.json"
 
 
-def _read_entry(journal: Path, key: str) -> Any | None:
+def _read_entry(journal: Path, key: str) -> dict[str, Any] | None:
+    """{"key", "fingerprint", "result"} of a task done, or None."""
     try:
-        return json.loads(_entry_path(journal, key).read_text())["result"]
+        return json.loads(_entry_path(journal, key).read_text())
     except FileNotFoundError:
         return None
 
 
-def _write_entry(journal: Path, key: str, result: Any) -> None:
-    with atomic_write(_entry_path(journal, key), "w") as f:
-        json.dump({"key": key, "result": result}, f, allow_nan=False)
+def _write_entry(journal: Path, task: SweepTask, result: Any) -> None:
+    with atomic_write(_entry_path(journal, task.key), "w") as f:
+        json.dump({"key": task.key, "fingerprint": task.fingerprint, "result": result}, f, allow_nan=False)
 
 
 def _report(progress, outcome: SweepOutcome, running: int, total: int) -> None:
@@ -149,7 +164,7 @@ def _run_here(todo: Sequence[SweepTask], journal: Path, outcome: SweepOutcome, t
         except Exception as exc:  # a failed task is reported, the others still run
             outcome.failed[task.key] = f"{type(exc).__name__}: {exc}"
         else:
-            _write_entry(journal, task.key, result)
+            _write_entry(journal, task, result)
             outcome.results[task.key] = result
         _report(progress, outcome, 1 if i + 1 < len(todo) else 0, total)
 
@@ -193,7 +208,7 @@ def _run_on_cluster(todo: Sequence[SweepTask], journal: Path, outcome: SweepOutc
             if cluster is None:
                 outcome.where = f"on the cluster at {scheduler}"
             outcome.workers = len(client.scheduler_info(n_workers=-1)["workers"])
-            futures = {}
+            futures, by_key = {}, {t.key: t for t in todo}
             for task in todo:
                 marker = str(crash_once.marker) if crash_once is not None and crash_once.key == task.key else None
                 futures[client.submit(attempt, task.function, task.argument, marker, key=task.key, pure=False,
@@ -205,7 +220,7 @@ def _run_on_cluster(todo: Sequence[SweepTask], journal: Path, outcome: SweepOutc
                 left -= 1
                 if future.status == "finished":
                     result = future.result()
-                    _write_entry(journal, key, result)
+                    _write_entry(journal, by_key[key], result)
                     outcome.results[key] = result
                 else:
                     exc = future.exception()
