@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     benchmark.addExperimentParameter("side", "REAL", "1");
     ompl::tools::Benchmark::Request request(0.2, 1024.0, 2);
     request.displayProgress = false;
+    request.saveConsoleOutput = false;  // no ompl_HOST_DATE.console file in the working folder
     benchmark.benchmark(request);
     return benchmark.saveResultsToFile(argv[1]) ? 0 : 1;
 }
