@@ -30,6 +30,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from bench_commands import run_bench  # noqa: E402
 from machine import machine_description  # noqa: E402
 from mapping_section import mapping_throughput  # noqa: E402
+from movingai_sweep_section import movingai_sweep  # noqa: E402
 from planning_bench import RETIRED_TARGETS, planning  # noqa: E402
 from real_log_section import real_log  # noqa: E402
 from report_format import markdown_table  # noqa: E402
@@ -40,7 +41,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 # In the order of performance.md, by the names --sections takes.
 SECTIONS: dict[str, SectionFunction] = {"mapping": mapping_throughput, "scaling": scaling, "planning": planning,
-                                        "real-log": real_log}
+                                        "real-log": real_log, "movingai-sweep": movingai_sweep}
 TARGETS_HEADING = "## Targets"
 # Top-level keys of performance.json that their section rewrites whole rather than merges into, so that
 # figures of a design it has replaced do not linger beside the new ones.

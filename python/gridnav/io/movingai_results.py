@@ -86,7 +86,12 @@ def summary_rows(runs: list[dict[str, Any]], planners: tuple[str, ...]) -> list[
 
 
 def _shown(value: float | None, digits: int = 3) -> str:
-    return "-" if value is None else f"{value:.{digits}g}"
+    """Significant digits, without exponents: 0.952, 1.45, 4,030."""
+    if value is None:
+        return "-"
+    if abs(value) >= 10 ** digits:
+        return f"{value:,.0f}"
+    return f"{float(f'{value:.{digits}g}'):,}".removesuffix(".0")
 
 
 def summary_markdown(rows: list[dict[str, Any]]) -> str:
