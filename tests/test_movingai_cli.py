@@ -91,6 +91,7 @@ def test_the_sweep_file_and_the_picture(den_sweep):
     assert (sweep["tasks"], sweep["done"], sweep["runs"]) == (2 + 12, 14, 12)
     assert sweep["where"] == "in this process" and sweep["resumed"] == [] and sweep["retried"] == {}
     assert (out / "plan.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (out.parent / f"{out.name}.journal" / "optimum_den312d.map_q0.json").is_file()
     assert sorted(p.name for p in (out / "ompl").iterdir()) == ["den312d_q0.log", "den312d_q1.log"]
 
 
@@ -135,9 +136,6 @@ def test_bad_files_are_one_line_and_exit_2(tmp_path, capfd):
         ([str(tmp_path / "none.map"), str(DATA / "arena.map.scen")], "none.map"),
         ([str(DATA / "den312d.map"), str(DATA / "arena.map.scen")], "query 0 is for a 49 x 49 map"),
     ]
-    (tmp_path / "file").write_text("x")
-    cases.append(([str(DATA / "arena.map"), str(DATA / "arena.map.scen"), "--out", str(tmp_path / "file")],
-                  "--out: "))
     for args, message in cases:
         if "--out" not in args:
             args = [*args, "--out", str(tmp_path / "out")]
@@ -145,6 +143,10 @@ def test_bad_files_are_one_line_and_exit_2(tmp_path, capfd):
         err = capfd.readouterr().err
         assert err.count("\n") == 1 and err.startswith("gridnav movingai: ") and message in err, err
     assert not (tmp_path / "out").exists()
+    (tmp_path / "file").write_text("x")  # gridnav's main refuses it, as for every command
+    assert main(["movingai", str(DATA / "arena.map"), str(DATA / "arena.map.scen"), "--out", str(tmp_path / "file")]) == 2
+    err = capfd.readouterr().err
+    assert err.count("\n") == 1 and "--out" in err and "is a file" in err
 
 
 def test_serial_and_a_cluster_are_exclusive(tmp_path, capfd):

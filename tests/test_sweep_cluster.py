@@ -93,7 +93,7 @@ def test_a_sweep_killed_midway_restarts_where_it_stopped(tmp_path, capfd):
     out = tmp_path / "out"
     command = [sys.executable, "-m", "gridnav", "movingai", str(MAP), str(SCEN), "--out", str(out), *slow]
     process = subprocess.Popen(command, stderr=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
-    journal = out / "journal"
+    journal = tmp_path / "out.journal"
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and len(list(journal.glob("*.json"))) < 7 and process.poll() is None:
         time.sleep(0.01)

@@ -19,6 +19,7 @@ import warnings
 
 from gridnav.cli import (bag_command, carmen_command, map_command, movingai_command, plan_command, report_command,
                          run_command)
+from gridnav.cli.command_error import CommandError
 from gridnav.cli.common import OneLineParser, say
 from gridnav.io.output_folder import OutputFolder
 
@@ -93,6 +94,9 @@ def _run(args, argv: list[str] | None, signals: StopSignals) -> int:
             signals.check()  # a stop whose exception was lost: the folder is not committed
         say(f"{args.command}: files in {folder.path}/")
         return code
+    except CommandError as exc:  # a command's own message, which names the command
+        print(f"gridnav {args.command}: {exc}", file=sys.stderr)
+        return 2
     except (ValueError, OSError) as exc:
         print(f"gridnav: error: {exc}", file=sys.stderr)
         return 2

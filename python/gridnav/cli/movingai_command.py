@@ -4,8 +4,10 @@ on an existing ``dask.distributed`` cluster (``--scheduler ADDRESS``) or in this
 (``--serial``); the files of ``gridnav.io.movingai_results`` and ``plan.png``.
 
 Every argument is checked, and the map and the queries read, before any work starts: a mistake is
-one line ``gridnav movingai: ...`` and exit code 2. Run again with the same ``--out``, the sweep
-runs only what is not done yet (``DIR/journal``). Exit code 1 when a task failed.
+one line ``gridnav movingai: ...`` and exit code 2. The results folder is written beside and swapped
+in whole, as every command's; the journal of the tasks done is kept beside it (``DIR.journal``), so
+that the sweep run again with the same ``--out`` runs only what is not done yet. Exit code 1 when a
+task failed.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import sys
 from datetime import datetime, timezone
 from pathlib import Path
 
+from gridnav.cli.command_error import CommandError
 from gridnav.cli.common import add_schema_options, option_name, say
 from gridnav.cli.sweep_progress import SweepProgress
 from gridnav.config import PLANNER_TITLES, PLANNERS, PlannerSettings
@@ -39,10 +42,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                                    "DIR/ompl/*.log (OMPL benchmark logs, one a query), DIR/sweep.json and "
                                    "DIR/plan.png. The distances (--step, --goal-radius) default to the schema's "
                                    "scaled to the map's larger side over 1000. Run again with the same --out, "
-                                   "only what is not done yet runs.")
+                                   "only what is not done yet runs (DIR.journal).")
     p.add_argument("map", type=Path, metavar="MAP", help="the MovingAI .map file")
     p.add_argument("scenario", type=Path, metavar="SCEN", help="its .scen file")
-    p.add_argument("--out", type=Path, required=True, help="folder for the results (and the journal of the sweep)")
+    p.add_argument("--out", action=OutFolder, required=True, metavar="DIR",
+                   help="folder for the results; the sweep's journal goes beside it, in DIR.journal")
     p.add_argument("--queries", default="all", metavar="N|all",
                    help="how many queries, spread evenly over the buckets (default: all)")
     p.add_argument("--planners", default=",".join(DEFAULT_PLANNERS), metavar="P,P,...",
@@ -59,6 +63,21 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     where.add_argument("--scheduler", default=None, metavar="ADDRESS",
                        help="the address of a running dask.distributed scheduler, e.g. tcp://host:8786")
     p.set_defaults(func=run)
+
+
+class OutFolder(argparse.Action):
+    """--out DIR, also kept as ``sweep_folder``: gridnav's main hands the command a staging folder as
+    ``out`` (``gridnav.io.output_folder``), and the journal must outlive a staging folder."""
+
+    def __call__(self, parser, namespace, values, option_string=None) -> None:
+        namespace.out = namespace.sweep_folder = Path(values)
+
+
+def journal_folder(args: argparse.Namespace) -> Path:
+    """DIR.journal beside DIR: each task done, kept until removed, so that a sweep interrupted (or
+    killed) and run again with the same --out runs only what is not done."""
+    folder = args.sweep_folder.absolute()
+    return folder.parent / f"{folder.name}.journal"
 
 
 def _queries(text: str) -> int | None:
@@ -94,10 +113,8 @@ def check_arguments(args: argparse.Namespace) -> MovingAISweep:
     sweep = sweep_from(args)
     if args.workers is not None and args.workers < 1:
         raise ValueError(f"--workers: must be at least 1, got {args.workers}")
-    if args.out.exists() and not args.out.is_dir():
-        raise ValueError(f"--out: {args.out} exists and is not a folder")
     _, tasks = prepare_movingai_sweep(args.map, args.scenario, sweep)
-    check_journal(tasks, args.out / "journal")
+    check_journal(tasks, journal_folder(args))
     return sweep
 
 
@@ -127,26 +144,25 @@ def run(args: argparse.Namespace) -> int:
     try:
         sweep = check_arguments(args)
     except (ValueError, OSError) as exc:
-        print(f"gridnav {COMMAND}: {exc}", file=sys.stderr)
-        return 2
+        raise CommandError(str(exc)) from None
     started = datetime.now(timezone.utc)
     count = "all" if sweep.queries is None else str(sweep.queries)
     where = ("in this process" if args.serial else f"on the cluster at {args.scheduler}" if args.scheduler
              else f"on a local cluster of {args.workers or os.cpu_count() or 1} workers")
     say(f"{COMMAND}: {args.map.name}: queries {count} x {len(sweep.planners)} planners "
-        f"({', '.join(PLANNER_TITLES[p] for p in sweep.planners)}) x {sweep.seeds} seeds, {where}")
+        f"({', '.join(PLANNER_TITLES[p] for p in sweep.planners)}) x {sweep.seeds} seeds, {where}; journal "
+        f"{journal_folder(args)}/")
     progress = SweepProgress(COMMAND)
     try:
-        result = run_movingai_sweep(args.map, args.scenario, sweep, args.out / "journal", serial=args.serial,
+        result = run_movingai_sweep(args.map, args.scenario, sweep, journal_folder(args), serial=args.serial,
                                     scheduler=args.scheduler, workers=args.workers, progress=progress)
     except (ValueError, OSError) as exc:
+        raise CommandError(str(exc)) from None
+    finally:
         progress.close()
-        print(f"gridnav {COMMAND}: {exc}", file=sys.stderr)
-        return 2
-    progress.close()
     o = result.outcome
     write_movingai_results(result, args.out, started)
-    picture = write_picture(result, args.out)
+    write_picture(result, args.out)
     retried = ", ".join(f"{k} ({n}x)" for k, n in o.retried.items()) or "none"
     say(f"{COMMAND}: {result.total_tasks} tasks ({len(result.runs)} runs, {len(result.queries)} optimums) "
         f"{o.where}, {o.elapsed_s:.2f} s; resumed from the journal {len(o.resumed)}, failed {len(o.failed)}, "
@@ -154,5 +170,4 @@ def run(args: argparse.Namespace) -> int:
     for key, message in o.failed.items():
         say(f"{COMMAND}: failed: {key}: {message}")
     sys.stdout.write((args.out / "summary.md").read_text())
-    say(f"{COMMAND}: files in {args.out}/" + ("" if picture else " (no plan.png: no run done)"))
     return 1 if o.failed else 0

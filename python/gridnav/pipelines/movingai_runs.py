@@ -7,7 +7,8 @@ first, the last and N - 2 evenly between.
 
 The runs. Each run plans with the core's RrtPlanner on the map as read (``read_movingai_map``: a
 query's cells are its points), with PlannerSettings' defaults except the distances (step, goal
-radius), which scale with the map's larger side as on any map file (``scaled_distances``). A run's
+radius), which scale with the map's larger side as on any map file (``scaled_distances``), the step
+never below one cell. A run's
 result depends only on its map, query, planner, settings and seed, wherever it runs, as long as it
 ends on its sample budget or its first solution rather than on the clock (a run that hits its time
 limit has drawn as many samples as the machine allowed).
@@ -120,6 +121,9 @@ def sweep_tasks(map_file: Path, grid: _core.OccupancyGrid, queries: list[MovingA
     """The optimum of each query, then every (query, planner, seed) run, as SweepTasks."""
     name = map_file.name
     scaled = scaled_distances(grid.geometry)
+    # A step below the cell size makes the tree crawl (PointlessSettingWarning): on the small maps
+    # (under 40 cells a side) the scaled step is held at one cell.
+    scaled["step"] = max(scaled["step"], grid.geometry.resolution)
     tasks = [SweepTask(optimum_key(name, q.index), query_optimum, OptimumTask(str(map_file), q),
                        _fingerprint(name, q)) for q in queries]
     for q in queries:

@@ -218,13 +218,14 @@ def _run_on_cluster(todo: Sequence[SweepTask], journal: Path, outcome: SweepOutc
             for future in as_completed(futures):
                 key = futures[future]
                 left -= 1
-                if future.status == "finished":
+                try:
+                    # A result held by a worker that has died since is computed again: result() waits.
                     result = future.result()
+                except Exception as exc:  # the task's own exception, or KilledWorker
+                    outcome.failed[key] = f"{type(exc).__name__}: {exc}"
+                else:
                     _write_entry(journal, by_key[key], result)
                     outcome.results[key] = result
-                else:
-                    exc = future.exception()
-                    outcome.failed[key] = f"{type(exc).__name__}: {exc}"
                 _report(progress, outcome, min(left, outcome.workers), total)
             outcome.retried = client.run_on_scheduler(_suspicious_counts, keys=list(futures.values()))
     finally:
