@@ -8,6 +8,7 @@ The results (every task's, without its timings) must be identical.
 
 from __future__ import annotations
 
+import os
 import tempfile
 from pathlib import Path
 
@@ -33,12 +34,14 @@ def movingai_sweep(ctx: Context) -> Section:
     seeds = QUICK_SEEDS if ctx.quick else SEEDS
     rounds = 1 if ctx.quick else ROUNDS
     serial, cluster = [], []
+    load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as tmp:
         for r in range(rounds):
             serial.append(_sweep(ctx, Path(tmp) / f"serial{r}", seeds, "--serial"))
             cluster.append(_sweep(ctx, Path(tmp) / f"cluster{r}", seeds, "--workers", str(WORKERS)))
             ctx.log(f"  movingai sweep: round {r + 1}/{rounds}: serial {serial[-1]['seconds']:.1f} s, "
                     f"{WORKERS} workers {cluster[-1]['seconds']:.1f} s")
+    load_after = os.getloadavg()[0]
     identical = len({s["digest"] for s in serial + cluster}) == 1
     speedups = [s["seconds"] / c["seconds"] for s, c in zip(serial, cluster)]
     speedup = median(speedups)
@@ -55,11 +58,14 @@ def movingai_sweep(ctx: Context) -> Section:
         f"{__doc__.strip()}\n\n{size}; RRT* runs its 50,000 samples (PlannerSettings' default), RRT and "
         f"RRT-Connect stop at their first solution. {rounds} rounds; medians; per round the speed-ups were "
         f"{', '.join(format_number(x) for x in speedups)}. The planners' own time adds up to "
-        f"{format_number(s0['planning_seconds'])} s of the serial sweep.\n\n{table}\n")
+        f"{format_number(s0['planning_seconds'])} s of the serial sweep. The machine's load average (1 min) was "
+        f"{load_before:.1f} before and {load_after:.1f} after: on a machine shared with other work, two workers get "
+        f"less than two cores.\n\n{table}\n")
     data = {"movingai_sweep": {"tasks": s0["tasks"], "runs": s0["runs"], "seeds": seeds, "rounds": rounds,
                                "workers": WORKERS, "serial_seconds": median(s["seconds"] for s in serial),
                                "cluster_seconds": median(c["seconds"] for c in cluster),
-                               "cluster_vs_serial": speedup, "identical": identical}}
+                               "cluster_vs_serial": speedup, "speedups": speedups, "identical": identical,
+                               "load_average": [load_before, load_after]}}
     target = TargetCheck(f"movingai_sweep.cluster_vs_serial: the MovingAI sweep on a local cluster of {WORKERS} "
                          f"workers >= {TARGET}x the serial sweep, results identical",
                          f"{format_number(speedup)}x ({'identical' if identical else 'results differ'})",
