@@ -1,5 +1,5 @@
 """The ``gridnav`` command, one module per command: ``gridnav map``, ``gridnav plan``, ``gridnav run``,
-``gridnav carmen``, ``gridnav bag``, ``gridnav report``, ``gridnav movingai``.
+``gridnav carmen``, ``gridnav bag``, ``gridnav report``, ``gridnav movingai``, ``gridnav sweep``.
 
 Exit codes: 0 done; 1 the planner found no path within its budget (the files are written all the
 same); 2 a bad argument, scenario or file (one line on stderr); 130 interrupted by Ctrl-C (SIGINT),
@@ -18,12 +18,13 @@ import threading
 import warnings
 
 from gridnav.cli import (bag_command, carmen_command, map_command, movingai_command, plan_command, report_command,
-                         run_command)
+                         run_command, sweep_command)
 from gridnav.cli.command_error import CommandError
 from gridnav.cli.common import OneLineParser, say
 from gridnav.io.output_folder import OutputFolder
 
-COMMANDS = (map_command, plan_command, run_command, carmen_command, bag_command, report_command, movingai_command)
+COMMANDS = (map_command, plan_command, run_command, carmen_command, bag_command, report_command, movingai_command,
+            sweep_command)
 
 
 class Terminated(BaseException):

@@ -13,13 +13,14 @@ task failed.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from datetime import datetime, timezone
 from pathlib import Path
 
 from gridnav.cli.command_error import CommandError
 from gridnav.cli.common import add_schema_options, option_name, say
+from gridnav.cli.sweep_options import (add_out_option, add_where_options, check_where, journal_folder,
+                                       retried_text, where_text)
 from gridnav.cli.sweep_progress import SweepProgress
 from gridnav.config import PLANNER_TITLES, PLANNERS, PlannerSettings
 from gridnav.config.errors import suggestion
@@ -45,8 +46,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                                    "only what is not done yet runs (DIR.journal).")
     p.add_argument("map", type=Path, metavar="MAP", help="the MovingAI .map file")
     p.add_argument("scenario", type=Path, metavar="SCEN", help="its .scen file")
-    p.add_argument("--out", action=OutFolder, required=True, metavar="DIR",
-                   help="folder for the results; the sweep's journal goes beside it, in DIR.journal")
+    add_out_option(p)
     p.add_argument("--queries", default="all", metavar="N|all",
                    help="how many queries, spread evenly over the buckets (default: all)")
     p.add_argument("--planners", default=",".join(DEFAULT_PLANNERS), metavar="P,P,...",
@@ -56,28 +56,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--first-seed", type=int, default=None, metavar="S",
                    help="the first run's seed; the others follow it (default: 1)")
     add_schema_options(p, PlannerSettings, SWEEP_SETTINGS)
-    where = p.add_mutually_exclusive_group()
-    where.add_argument("--serial", action="store_true", help="run every task in this process, one after the other")
-    where.add_argument("--workers", type=int, default=None, metavar="N",
-                       help="worker processes of the local cluster (default: the core count)")
-    where.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                       help="the address of a running dask.distributed scheduler, e.g. tcp://host:8786")
+    add_where_options(p)
     p.set_defaults(func=run)
-
-
-class OutFolder(argparse.Action):
-    """--out DIR, also kept as ``sweep_folder``: gridnav's main hands the command a staging folder as
-    ``out`` (``gridnav.io.output_folder``), and the journal must outlive a staging folder."""
-
-    def __call__(self, parser, namespace, values, option_string=None) -> None:
-        namespace.out = namespace.sweep_folder = Path(values)
-
-
-def journal_folder(args: argparse.Namespace) -> Path:
-    """DIR.journal beside DIR: each task done, kept until removed, so that a sweep interrupted (or
-    killed) and run again with the same --out runs only what is not done."""
-    folder = args.sweep_folder.absolute()
-    return folder.parent / f"{folder.name}.journal"
 
 
 def _queries(text: str) -> int | None:
@@ -111,8 +91,7 @@ def check_arguments(args: argparse.Namespace) -> MovingAISweep:
     """Everything that can be checked before the work: the options, the files, the output folder and
     the journal in it (of this sweep's settings, if any)."""
     sweep = sweep_from(args)
-    if args.workers is not None and args.workers < 1:
-        raise ValueError(f"--workers: must be at least 1, got {args.workers}")
+    check_where(args)
     _, tasks = prepare_movingai_sweep(args.map, args.scenario, sweep)
     check_journal(tasks, journal_folder(args))
     return sweep
@@ -147,8 +126,7 @@ def run(args: argparse.Namespace) -> int:
         raise CommandError(str(exc)) from None
     started = datetime.now(timezone.utc)
     count = "all" if sweep.queries is None else str(sweep.queries)
-    where = ("in this process" if args.serial else f"on the cluster at {args.scheduler}" if args.scheduler
-             else f"on a local cluster of {args.workers or os.cpu_count() or 1} workers")
+    where = where_text(args)
     say(f"{COMMAND}: {args.map.name}: queries {count} x {len(sweep.planners)} planners "
         f"({', '.join(PLANNER_TITLES[p] for p in sweep.planners)}) x {sweep.seeds} seeds, {where}; journal "
         f"{journal_folder(args)}/")
@@ -163,7 +141,7 @@ def run(args: argparse.Namespace) -> int:
     o = result.outcome
     write_movingai_results(result, args.out, started)
     write_picture(result, args.out)
-    retried = ", ".join(f"{k} ({n}x)" for k, n in o.retried.items()) or "none"
+    retried = retried_text(o.retried)
     say(f"{COMMAND}: {result.total_tasks} tasks ({len(result.runs)} runs, {len(result.queries)} optimums) "
         f"{o.where}, {o.elapsed_s:.2f} s; resumed from the journal {len(o.resumed)}, failed {len(o.failed)}, "
         f"on a worker that died and run again: {retried}")

@@ -196,7 +196,9 @@ def _run_on_cluster(todo: Sequence[SweepTask], journal: Path, outcome: SweepOutc
     cluster = None
     if scheduler is None:
         workers = workers if workers is not None else (os.cpu_count() or 1)
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+        # The scheduler's HTTP server on a free port (":0"): its default, 8787, may be another
+        # cluster's, and trying it first warns.
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=":0",
                                silence_logs=logging.ERROR)
         outcome.where = f"on a local cluster of {workers} workers"
     try:
