@@ -45,6 +45,7 @@ def movingai_sweep(ctx: Context) -> Section:
     identical = len({s["digest"] for s in serial + cluster}) == 1
     speedups = [s["seconds"] / c["seconds"] for s, c in zip(serial, cluster)]
     speedup = median(speedups)
+    overhead = median(c["seconds"] - c["planning_seconds"] / WORKERS for c in cluster)
     s0 = serial[0]
     size = (f"{s0['tasks']} tasks: {s0['queries']} queries of {s0['maps']} maps x 3 planners x {seeds} seeds = "
             f"{s0['runs']} runs, and each query's any-angle optimum")
@@ -57,15 +58,21 @@ def movingai_sweep(ctx: Context) -> Section:
         "## MovingAI sweep on a local cluster\n"
         f"{__doc__.strip()}\n\n{size}; RRT* runs its 50,000 samples (PlannerSettings' default), RRT and "
         f"RRT-Connect stop at their first solution. {rounds} rounds; medians; per round the speed-ups were "
-        f"{', '.join(format_number(x) for x in speedups)}. The planners' own time adds up to "
-        f"{format_number(s0['planning_seconds'])} s of the serial sweep. The machine's load average (1 min) was "
-        f"{load_before:.1f} before and {load_after:.1f} after: on a machine shared with other work, two workers get "
-        f"less than two cores.\n\n{table}\n")
+        f"{', '.join(format_number(x) for x in speedups)}. The planners' own time (the runs' final times) adds up to "
+        f"{format_number(median(s['planning_seconds'] for s in serial))} s in the serial sweep and "
+        f"{format_number(median(c['planning_seconds'] for c in cluster))} s on the cluster: a run is slower when "
+        f"both cores are busy, the more so on a machine shared with other work (the load average, 1 min, was "
+        f"{load_before:.1f} before and {load_after:.1f} after). The engine's own overhead is the cluster's wall time "
+        f"less half its planners' time: {format_number(overhead)} s, the cluster's start included."
+        f"\n\n{table}\n")
     data = {"movingai_sweep": {"tasks": s0["tasks"], "runs": s0["runs"], "seeds": seeds, "rounds": rounds,
                                "workers": WORKERS, "serial_seconds": median(s["seconds"] for s in serial),
                                "cluster_seconds": median(c["seconds"] for c in cluster),
                                "cluster_vs_serial": speedup, "speedups": speedups, "identical": identical,
-                               "load_average": [load_before, load_after]}}
+                               "load_average": [load_before, load_after],
+                               "serial_planning_seconds": median(s["planning_seconds"] for s in serial),
+                               "cluster_planning_seconds": median(c["planning_seconds"] for c in cluster),
+                               "cluster_overhead_seconds": overhead}}
     target = TargetCheck(f"movingai_sweep.cluster_vs_serial: the MovingAI sweep on a local cluster of {WORKERS} "
                          f"workers >= {TARGET}x the serial sweep, results identical",
                          f"{format_number(speedup)}x ({'identical' if identical else 'results differ'})",

@@ -98,7 +98,6 @@ def run_sweep(tasks: Sequence[SweepTask], journal: Path, *, serial: bool = False
     if crash_once is not None and serial:
         raise ValueError("crash_once: only on a cluster (in this process it would end the sweep)")
     entries = check_journal(tasks, journal)
-    journal.mkdir(parents=True, exist_ok=True)
     outcome = SweepOutcome()
     outcome.results = {k: e["result"] for k, e in entries.items() if e is not None}
     outcome.resumed = [t.key for t in tasks if t.key in outcome.results]
