@@ -19,7 +19,7 @@ from section_protocol import Context, Section, TargetCheck
 
 HERE = Path(__file__).resolve().parent
 PLANNERS = "rrt,rrt-connect,rrt-star"
-SEEDS, QUICK_SEEDS = 5, 1
+SEEDS, QUICK_SEEDS = 10, 1
 ROUNDS = 2
 WORKERS = 2
 TARGET = 1.7

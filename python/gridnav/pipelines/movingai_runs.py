@@ -34,7 +34,7 @@ import numpy as np
 from gridnav import _core
 from gridnav.config.movingai_sweep import MovingAISweep
 from gridnav.pipelines.map_planning import scaled_distances
-from gridnav.pipelines.planning import RrtPlanner, shortest_path
+from gridnav.pipelines.planning import ANYTIME_PLANNERS, RrtPlanner, shortest_path
 from gridnav.pipelines.sweep_engine import CrashOnce, Progress, SweepOutcome, SweepTask, run_sweep
 from gridnav.sources.world import check_point_free
 
@@ -130,8 +130,11 @@ def sweep_tasks(map_file: Path, grid: _core.OccupancyGrid, queries: list[MovingA
         for planner in sweep.planners:
             for seed in sweep.seed_list:
                 settings = sweep.planner_settings(planner, seed, scaled).model_dump()
+                # The anytime planners draw their whole sample budget; the others stop at their first
+                # solution, a small part of it.
+                cost = settings["max_iterations"] * (1.0 if planner in ANYTIME_PLANNERS else 0.05)
                 tasks.append(SweepTask(run_key(name, q.index, planner, seed), run_query,
-                                       RunTask(str(map_file), q, settings), _fingerprint(name, q, settings)))
+                                       RunTask(str(map_file), q, settings), _fingerprint(name, q, settings), cost))
     return tasks
 
 

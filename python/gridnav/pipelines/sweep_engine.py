@@ -35,12 +35,14 @@ from gridnav.io.atomic import atomic_write
 class SweepTask:
     """One unit of work: ``function(argument)`` -> JSON data. ``key`` names it (letters, digits,
     '.', '_', '-', as it names its journal file); ``fingerprint`` says what it computes (its
-    settings), so that a journal entry of the same key but other settings is never taken for it."""
+    settings), so that a journal entry of the same key but other settings is never taken for it;
+    ``cost`` orders the work on a cluster, never the results."""
 
     key: str
     function: Callable[[Any], Any]
     argument: Any
     fingerprint: str = ""
+    cost: float = 0.0  # a guess of its relative time: on a cluster the costliest start first
 
 
 @dataclass(frozen=True)
@@ -212,8 +214,10 @@ def _run_on_cluster(todo: Sequence[SweepTask], journal: Path, outcome: SweepOutc
             futures, by_key = {}, {t.key: t for t in todo}
             for task in todo:
                 marker = str(crash_once.marker) if crash_once is not None and crash_once.key == task.key else None
+                # Costlier tasks first (dask's priority), so that no long task is left for the end
+                # while the other workers have nothing to do.
                 futures[client.submit(attempt, task.function, task.argument, marker, key=task.key, pure=False,
-                                      retries=0)] = task.key
+                                      retries=0, priority=task.cost)] = task.key
             _report(progress, outcome, min(len(todo), outcome.workers), total)
             left = len(todo)
             for future in as_completed(futures):
