@@ -95,6 +95,43 @@ inline Vector2 point2(py::handle obj, const char* fn, const char* arg) {
     return p;
 }
 
+// A Python integer (anything with __index__: int, numpy integers; not bool or float) in [lo, hi],
+// checked here rather than by pybind11's overload resolution, whose "incompatible arguments" names
+// neither the argument nor the value: "GridGeometry: width must be between 1 and 2147483647 cells,
+// got 2147483648".
+inline long long integer_in(py::handle obj, long long lo, long long hi, const char* unit, const char* fn,
+                            const char* arg) {
+    if (PyBool_Check(obj.ptr()) || !PyIndex_Check(obj.ptr())) {
+        throw py::type_error(where(fn, arg) + " must be an integer, got " + std::string(py::repr(obj)) + " (" +
+                             std::string(py::str(obj.get_type().attr("__name__"))) + ")");
+    }
+    const py::int_ value = py::reinterpret_steal<py::int_>(PyNumber_Index(obj.ptr()));
+    if (!value) throw py::error_already_set();
+    int overflow = 0;
+    const long long v = PyLong_AsLongLongAndOverflow(value.ptr(), &overflow);
+    if (overflow != 0 || v < lo || v > hi) {
+        throw py::value_error(where(fn, arg) + " must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
+                              (*unit ? " " : "") + unit + ", got " + std::string(py::str(value)));
+    }
+    return v;
+}
+
+// A Python real number (int, float, numpy scalars; not bool, str or None) as a double, with a
+// TypeError naming the argument otherwise; its value is for the caller to check.
+inline double real_number(py::handle obj, const char* fn, const char* arg) {
+    if (PyBool_Check(obj.ptr()) || !(PyFloat_Check(obj.ptr()) || PyIndex_Check(obj.ptr()) ||
+                                     py::hasattr(obj, "__float__")) || PyComplex_Check(obj.ptr())) {
+        throw py::type_error(where(fn, arg) + " must be a number, got " + std::string(py::repr(obj)) + " (" +
+                             std::string(py::str(obj.get_type().attr("__name__"))) + ")");
+    }
+    const double v = PyFloat_AsDouble(obj.ptr());
+    if (v == -1.0 && PyErr_Occurred()) {
+        PyErr_Clear();
+        throw py::value_error(where(fn, arg) + " must be a number that fits a double, got " + std::string(py::str(obj)));
+    }
+    return v;
+}
+
 inline double finite_number(double v, const char* fn, const char* arg) {
     if (!std::isfinite(v)) throw py::value_error(where(fn, arg) + " must be finite, got " + format_number(v));
     return v;

@@ -42,6 +42,12 @@ void raise_os_error(const FileOpenError& e) {
     PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(error.ptr())), error.ptr());
 }
 
+// Text from a file as str: a damaged file's bytes that are not UTF-8 become U+FFFD rather than an
+// error on access.
+py::str utf8_text(const std::string& s) {
+    return py::reinterpret_steal<py::str>(PyUnicode_DecodeUTF8(s.data(), static_cast<py::ssize_t>(s.size()), "replace"));
+}
+
 py::tuple cell_tuple(const Vector2& p) { return py::make_tuple(static_cast<int>(p.x()), static_cast<int>(p.y())); }
 
 }  // namespace
@@ -57,7 +63,9 @@ void bind_files(py::module_& m) {
 
     py::class_<MovingAIQuery>(m, "MovingAIQuery", "One query (line) of a MovingAI .scen file.")
         .def_readonly("bucket", &MovingAIQuery::bucket, "The scenario's difficulty bucket.")
-        .def_readonly("map", &MovingAIQuery::map, "The map's name as the scenario gives it, e.g. 'maps/dao/arena.map'.")
+        .def_property_readonly("map", [](const MovingAIQuery& q) { return utf8_text(q.map); },
+                               "The map's name as the scenario gives it, e.g. 'maps/dao/arena.map' (bytes that are\n"
+                               "not UTF-8 read as U+FFFD).")
         .def_readonly("map_width", &MovingAIQuery::map_width, "The map's width in cells.")
         .def_readonly("map_height", &MovingAIQuery::map_height, "The map's height in cells.")
         .def_property_readonly("start", [](const MovingAIQuery& q) { return cell_tuple(q.start); },
@@ -68,7 +76,7 @@ void bind_files(py::module_& m) {
                       "The shortest 8-connected path (diagonal steps sqrt 2, no corner cutting); an any-angle\n"
                       "path may only undercut it.")
         .def("__repr__", [](const MovingAIQuery& q) {
-            return "MovingAIQuery(bucket=" + std::to_string(q.bucket) + ", map='" + q.map + "', start=" +
+            return "MovingAIQuery(bucket=" + std::to_string(q.bucket) + ", map=" + std::string(py::repr(utf8_text(q.map))) + ", start=" +
                    std::string(py::repr(cell_tuple(q.start))) + ", goal=" + std::string(py::repr(cell_tuple(q.goal))) +
                    ", octile_length=" + std::string(py::repr(py::float_(q.octile_length))) + ")";
         });

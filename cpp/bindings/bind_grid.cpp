@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -13,15 +14,21 @@
 #include "grid_claim.hpp"
 #include "gridnav/grid_geometry.hpp"
 #include "gridnav/log_odds_grid.hpp"
+#include "gridnav/memory_budget.hpp"
 #include "gridnav/occupancy_grid.hpp"
 
 namespace gridnav::bindings {
 
 namespace {
 
-GridGeometry make_geometry(int width, int height, double resolution, py::handle origin) {
+constexpr long long kMaxSide = std::numeric_limits<int>::max();
+
+GridGeometry make_geometry(py::handle width, py::handle height, py::handle resolution, py::handle origin) {
+    const int w = static_cast<int>(integer_in(width, 1, kMaxSide, "cells", "GridGeometry", "width"));
+    const int h = static_cast<int>(integer_in(height, 1, kMaxSide, "cells", "GridGeometry", "height"));
+    const double res = real_number(resolution, "GridGeometry", "resolution");
     const Vector2 o = point2(origin, "GridGeometry", "origin");
-    return GridGeometry(width, height, resolution, o.x(), o.y());
+    return GridGeometry(w, h, res, o.x(), o.y());
 }
 
 // A numpy view of a dense row-major matrix that lives in C++; `owner` keeps it alive.
@@ -36,7 +43,9 @@ py::array matrix_view(Matrix& m, py::handle owner) {
 // A new array of the grid's shape (height, width), filled by one of the grid's whole-grid
 // conversions with the GIL released.
 template <class T>
-py::array_t<T> filled_by(const LogOddsGrid& g, void (LogOddsGrid::*fill)(T*) const) {
+py::array_t<T> filled_by(const LogOddsGrid& g, void (LogOddsGrid::*fill)(T*) const, const char* fn) {
+    require_memory(static_cast<double>(g.geometry().cell_count()) * sizeof(T),
+                   "an array of a " + g.geometry().describe(), fn);
     py::array_t<T> out({static_cast<py::ssize_t>(g.geometry().height()), static_cast<py::ssize_t>(g.geometry().width())});
     T* o = out.mutable_data();
     {
@@ -62,7 +71,8 @@ void bind_grid(py::module_& m) {
         .def(py::init(&make_geometry), py::arg("width"), py::arg("height"), py::arg("resolution") = 1.0,
              py::arg("origin") = py::make_tuple(0.0, 0.0),
              "width, height in cells; resolution in world units per cell; origin = world (x, y) of the\n"
-             "corner of cell (0, 0). Raises ValueError for sizes < 1, resolution <= 0, non-finite values.")
+             "corner of cell (0, 0). Raises TypeError for a size that is not an integer, ValueError for sizes\n"
+             "outside [1, 2^31 - 1], resolution <= 0 and non-finite values.")
         .def_property_readonly("width", &GridGeometry::width, "Width in cells.")
         .def_property_readonly("height", &GridGeometry::height, "Height in cells.")
         .def_property_readonly("resolution", &GridGeometry::resolution, "World units per cell.")
@@ -165,9 +175,9 @@ void bind_grid(py::module_& m) {
         .def_property_readonly("log_odds", [](py::object self) { return matrix_view(self.cast<LogOddsGrid&>().data(), self); },
                                "Writable zero-copy float32 view (height, width) of the log-odds, indexed [iy, ix];\n"
                                "it keeps the grid alive.")
-        .def("probabilities", [](const LogOddsGrid& g) { return filled_by(g, &LogOddsGrid::fill_probabilities); },
+        .def("probabilities", [](const LogOddsGrid& g) { return filled_by(g, &LogOddsGrid::fill_probabilities, "LogOddsGrid.probabilities"); },
              "A new float64 array (height, width) of occupancy probabilities.")
-        .def("known_mask", [](const LogOddsGrid& g) { return filled_by(g, &LogOddsGrid::fill_known_mask); },
+        .def("known_mask", [](const LogOddsGrid& g) { return filled_by(g, &LogOddsGrid::fill_known_mask, "LogOddsGrid.known_mask"); },
              "A new bool array (height, width): True where a cell is known, i.e. differs from the prior.")
         .def("get_log_odds",
              [](const LogOddsGrid& g, int ix, int iy) {
@@ -204,6 +214,11 @@ void bind_grid(py::module_& m) {
             [](py::handle occupied, double resolution, py::handle origin) {
                 CArray<double> a = numeric_array<double>(occupied, "OccupancyGrid.from_array", "occupied");
                 check_shape(a, {-1, -1}, "OccupancyGrid.from_array", "occupied");
+                if (a.size() == 0 || a.shape(0) > kMaxSide || a.shape(1) > kMaxSide) {
+                    throw py::value_error("OccupancyGrid.from_array: occupied must have between 1 and " +
+                                          std::to_string(kMaxSide) + " rows and columns, got shape (" +
+                                          std::to_string(a.shape(0)) + ", " + std::to_string(a.shape(1)) + ")");
+                }
                 const Vector2 o = point2(origin, "OccupancyGrid.from_array", "origin");
                 OccupancyGrid g(GridGeometry(static_cast<int>(a.shape(1)), static_cast<int>(a.shape(0)), resolution,
                                              o.x(), o.y()));

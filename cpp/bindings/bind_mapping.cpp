@@ -244,6 +244,7 @@ void bind_mapping(py::module_& m) {
                  const CArray<double> p = numeric_array<double>(poses, "BeamFan.simulate_many", "poses");
                  check_shape(p, {-1, 3}, "BeamFan.simulate_many", "poses");
                  const Eigen::Map<const Poses3> ps(p.data(), p.shape(0), 3);
+                 f.require_output_memory(p.shape(0));
                  py::array_t<double> out({p.shape(0), static_cast<py::ssize_t>(f.beam_count())});
                  double* o = out.mutable_data();
                  {

@@ -8,5 +8,6 @@ void bind_grid(pybind11::module_& m);
 void bind_mapping(pybind11::module_& m);
 void bind_planning(pybind11::module_& m);
 void bind_files(pybind11::module_& m);
+void bind_memory(pybind11::module_& m);
 
 }  // namespace gridnav::bindings

@@ -9,4 +9,5 @@ PYBIND11_MODULE(_core, m) {
     gridnav::bindings::bind_mapping(m);
     gridnav::bindings::bind_planning(m);
     gridnav::bindings::bind_files(m);
+    gridnav::bindings::bind_memory(m);
 }

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "gridnav/memory_budget.hpp"
 #include "gridnav/segment_check.hpp"
 
 namespace gridnav {
@@ -70,6 +71,11 @@ AnyAngleOptimum any_angle_optimum(const OccupancyGrid& grid, const Vector2& star
     };
     check(start, "start");
     check(goal, "goal");
+    // Every convex corner is one of the four of an occupied cell: the search's vertices, each with
+    // its point (twice, while the corners are gathered), cost, predecessor and flag.
+    require_memory((4.0 * static_cast<double>(grid.occupied_count()) + 2.0) *
+                       (2 * sizeof(Vector2) + sizeof(double) + sizeof(std::size_t) + sizeof(char)),
+                   "the visibility graph of " + grid.geometry().describe(), "any_angle_optimum");
     std::vector<Vector2> points{start, goal};
     const std::vector<Vector2> corners = convex_corners(grid);
     points.insert(points.end(), corners.begin(), corners.end());

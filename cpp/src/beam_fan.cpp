@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gridnav/direction.hpp"
+#include "gridnav/memory_budget.hpp"
 #include "gridnav/traversal.hpp"
 
 namespace gridnav {
@@ -15,6 +16,9 @@ BeamFan::BeamFan(int beam_count, double step_deg, double max_range)
     if (beam_count < 1) {
         throw std::invalid_argument("BeamFan: beam_count must be >= 1, got " + std::to_string(beam_count));
     }
+    // Every scan holds its angles and its ranges.
+    require_memory(static_cast<double>(beam_count) * 2 * sizeof(double),
+                   "a scan of " + std::to_string(beam_count) + " beams", "BeamFan");
     if (!std::isfinite(step_deg)) {
         throw std::invalid_argument("BeamFan: step_deg must be finite, got " + format_number(step_deg));
     }
@@ -58,6 +62,7 @@ std::vector<double> BeamFan::simulate(const OccupancyGrid& world, double x, doub
 }
 
 std::vector<double> BeamFan::simulate_many(const OccupancyGrid& world, const PosesView& poses) const {
+    require_output_memory(poses.rows());
     std::vector<double> ranges(static_cast<std::size_t>(poses.rows()) * beam_count_);
     simulate_many(world, poses, ranges.data());
     return ranges;
@@ -71,6 +76,12 @@ void BeamFan::simulate_many(const OccupancyGrid& world, const PosesView& poses, 
     for (Eigen::Index i = 0; i < poses.rows(); ++i) {
         simulate_into(world, poses(i, 0), poses(i, 1), poses(i, 2), ranges_out + i * beam_count_);
     }
+}
+
+void BeamFan::require_output_memory(long long scans) const {
+    require_memory(static_cast<double>(scans) * beam_count_ * sizeof(double),
+                   "the ranges of " + std::to_string(scans) + " scans of " + std::to_string(beam_count_) + " beams",
+                   "BeamFan.simulate_many");
 }
 
 void BeamFan::simulate_into(const OccupancyGrid& world, double x, double y, double heading_deg,

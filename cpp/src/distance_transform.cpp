@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gridnav/grid_geometry.hpp"
+#include "gridnav/memory_budget.hpp"
 
 namespace gridnav {
 
@@ -74,9 +75,11 @@ private:
 };
 
 // Squared distance transform of "value != 0" in a row-major uint8 matrix.
-DistanceMatrix squared_edt(const OccupancyMatrix& occupied) {
+DistanceMatrix squared_edt(const OccupancyMatrix& occupied, const char* caller) {
     const int h = static_cast<int>(occupied.rows());
     const int w = static_cast<int>(occupied.cols());
+    require_memory(static_cast<double>(h) * w * sizeof(double),
+                   "the distance transform of a " + std::to_string(w) + " x " + std::to_string(h) + " grid", caller);
     DistanceMatrix out(h, w);
     Envelope1D col(h);
     for (int ix = 0; ix < w; ++ix) {
@@ -97,10 +100,12 @@ DistanceMatrix squared_edt(const OccupancyMatrix& occupied) {
 
 }  // namespace
 
-DistanceMatrix squared_distance_transform(const OccupancyGrid& grid) { return squared_edt(grid.data()); }
+DistanceMatrix squared_distance_transform(const OccupancyGrid& grid) {
+    return squared_edt(grid.data(), "squared_distance_transform");
+}
 
 DistanceMatrix distance_transform(const OccupancyGrid& grid) {
-    DistanceMatrix d = squared_edt(grid.data());
+    DistanceMatrix d = squared_edt(grid.data(), "distance_transform");
     const double res = grid.geometry().resolution();
     for (Eigen::Index i = 0; i < d.size(); ++i) d.data()[i] = std::sqrt(d.data()[i]) * res;
     return d;
@@ -110,6 +115,9 @@ OccupancyGrid inflate_obstacles(const OccupancyGrid& grid, double radius) {
     if (!std::isfinite(radius) || radius < 0.0) {
         throw std::invalid_argument("inflate_obstacles: radius must be finite and >= 0, got " + format_number(radius));
     }
+    // The copy, the grown obstacles and their squared distances, per cell.
+    require_memory(static_cast<double>(grid.geometry().cell_count()) * (2 * sizeof(std::uint8_t) + sizeof(double)),
+                   "inflating a " + grid.geometry().describe(), "inflate_obstacles");
     OccupancyGrid out = grid;
     if (radius == 0.0) return out;
     const OccupancyMatrix& in = grid.data();
@@ -127,12 +135,15 @@ OccupancyGrid inflate_obstacles(const OccupancyGrid& grid, double radius) {
             }
         }
     }
-    const DistanceMatrix d2 = squared_edt(grown);
+    const DistanceMatrix d2 = squared_edt(grown, "inflate_obstacles");
     const double r = radius / grid.geometry().resolution();
     const double r2 = r * r;
     OccupancyMatrix& o = out.data();
     for (Eigen::Index i = 0; i < o.size(); ++i) {
-        if (d2.data()[i] < r2) o.data()[i] = 1;
+        // A neighbour touches the obstacle (square distance 0): inside any radius > 0, even one whose
+        // square underflows to 0.
+        const double d = d2.data()[i];
+        if (d == 0.0 ? radius > 0.0 : d < r2) o.data()[i] = 1;
     }
     return out;
 }

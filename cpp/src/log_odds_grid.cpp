@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "gridnav/memory_budget.hpp"
+
 namespace gridnav {
 
 namespace {
@@ -29,6 +31,8 @@ LogOddsGrid::LogOddsGrid(const GridGeometry& geometry, float prior_log_odds, flo
         throw std::invalid_argument("LogOddsGrid: prior_log_odds must be finite");
     }
     check_bounds(clamp_min, prior_log_odds, clamp_max, "LogOddsGrid");
+    require_memory(static_cast<double>(geometry.cell_count()) * sizeof(float), "a " + geometry.describe(),
+                   "LogOddsGrid");
     data_ = LogOddsMatrix::Constant(geometry.height(), geometry.width(), prior_);
 }
 

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -17,9 +18,22 @@ namespace gridnav {
 namespace {
 
 // A line as an error message quotes it: in quotes, long lines cut short.
+// The start of a line for a message, quoted, with every byte that is not printable ASCII as \xNN:
+// a damaged file's bytes must not make the message itself invalid text (Python could not decode it).
 std::string excerpt(const std::string& text) {
     constexpr std::size_t kMax = 40;
-    return "'" + (text.size() <= kMax ? text : text.substr(0, kMax) + "...") + "'";
+    std::string out = "'";
+    for (std::size_t i = 0; i < text.size() && i < kMax; ++i) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c >= 0x20 && c < 0x7f) {
+            out += static_cast<char>(c);
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", c);
+            out += buf;
+        }
+    }
+    return out + (text.size() > kMax ? "...'" : "'");
 }
 
 std::vector<std::string> fields_of(const std::string& line) {

@@ -5,11 +5,19 @@
 #include <string>
 
 #include "gridnav/log_odds_grid.hpp"
+#include "gridnav/memory_budget.hpp"
 
 namespace gridnav {
 
-OccupancyGrid::OccupancyGrid(const GridGeometry& geometry)
-    : geometry_(geometry), data_(OccupancyMatrix::Zero(geometry.height(), geometry.width())) {}
+namespace {
+// All cells free, once the memory limit allows the grid.
+OccupancyMatrix free_cells(const GridGeometry& g) {
+    require_memory(static_cast<double>(g.cell_count()) * sizeof(std::uint8_t), "a " + g.describe(), "OccupancyGrid");
+    return OccupancyMatrix::Zero(g.height(), g.width());
+}
+}  // namespace
+
+OccupancyGrid::OccupancyGrid(const GridGeometry& geometry) : geometry_(geometry), data_(free_cells(geometry)) {}
 
 long long OccupancyGrid::add_rectangle(double x_min, double y_min, double x_max, double y_max) {
     const CellBox c = geometry_.cells_in_box(x_min, y_min, x_max, y_max, "OccupancyGrid.add_rectangle");

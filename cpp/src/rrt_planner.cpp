@@ -15,6 +15,7 @@
 #include "gridnav/any_angle_optimum.hpp"
 #include "gridnav/distance_transform.hpp"
 #include "gridnav/informed_sampling.hpp"
+#include "gridnav/memory_budget.hpp"
 #include "gridnav/path_shortcut.hpp"
 #include "gridnav/planning_query.hpp"
 #include "gridnav/portable_random.hpp"
@@ -185,10 +186,24 @@ double default_rrt_star_gamma(double free_area) {
 
 namespace {
 
+// Refuses a budget whose trees could outgrow the memory limit, before anything is built: every
+// sample adds at most one vertex to a tree (RRT-Connect: one to each of its two trees, give or take
+// the greedy steps of its connect, which the time budget bounds).
+void require_tree_memory(const PlannerOptions& o) {
+    if (o.planner == PlannerType::AnyAngle) return;
+    const double trees = o.planner == PlannerType::RrtConnect ? 2.0 : 1.0;
+    const double vertices = trees * (static_cast<double>(o.max_iterations) + 1.0);
+    require_memory(vertices * detail::kVertexBytes,
+                   "a tree of max_iterations + 1 = " + format_number(static_cast<double>(o.max_iterations) + 1.0) + " vertices" +
+                       (trees > 1.0 ? " (two of them)" : ""),
+                   "RrtPlanner");
+}
+
 // The planner's own grid: the inflated copy when robot_radius > 0 (on the heap, so that the planner's
 // grid pointer stays valid when the planner is moved or copied), none otherwise. Validates first.
 std::shared_ptr<const OccupancyGrid> inflated_copy(const OccupancyGrid& grid, const PlannerOptions& options) {
     validate(options);
+    require_tree_memory(options);
     if (options.robot_radius == 0.0) return nullptr;
     return std::make_shared<const OccupancyGrid>(inflate_obstacles(grid, options.robot_radius));
 }

@@ -9,6 +9,7 @@
 
 #include "gridnav/beam_walk.hpp"
 #include "gridnav/direction.hpp"
+#include "gridnav/memory_budget.hpp"
 #include "gridnav/traversal.hpp"
 
 namespace gridnav {
@@ -129,6 +130,15 @@ struct PolarBeams {
         return ranges[k] <= max_range ? Beam{d, ranges[k], true} : Beam{d, max_range, false};
     }
 };
+
+// The side of the marks window of a scan reaching max_range from anywhere in a grid side `side`
+// cells long, as insert_per_scan sizes it (rows a power of two long when `pow2`).
+double window_side(double max_range, double resolution, int side, bool pow2) {
+    const double reach = std::ceil(max_range / resolution) + 1.0;
+    double cells = std::min(2.0 * reach + 1.0, static_cast<double>(side));
+    if (pow2) cells = std::exp2(std::ceil(std::log2(cells)));
+    return cells;
+}
 
 void add(InsertStats& total, const InsertStats& s) {
     total.free_updates += s.free_updates;
@@ -318,12 +328,29 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
     return stats;
 }
 
+void ScanInserter::require_scratch(const GridGeometry& g, double max_range, long long beams, const char* fn) const {
+    if (mode_ != InsertMode::PerScan) return;
+    // The marks window at its largest (a scan in the middle of the grid) and the list of distinct
+    // cells, which insert_per_scan keeps only while it is under a third of the window.
+    const double rows = window_side(max_range, g.resolution(), g.height(), false);
+    const double cols = window_side(max_range, g.resolution(), g.width(), true);
+    const double marks = rows * cols * sizeof(ScanScratch::Mark);
+    const double found = (rows * cols / kSweepCellsPerVisit + 1.0) * sizeof(std::size_t);
+    const double beam_bytes = static_cast<double>(beams) * std::max(sizeof(Beam), sizeof(EndpointBeam));
+    require_memory(marks + found + beam_bytes,
+                   "the working memory of a scan of " + std::to_string(beams) + " beams reaching " +
+                       format_number(max_range) + " on a " + g.describe() + " (a " + format_number(cols) + " x " +
+                       format_number(rows) + " cell window)",
+                   fn);
+}
+
 InsertStats ScanInserter::insert_endpoints(LogOddsGrid& grid, const Vector2& origin, const PointsView& endpoints,
                                            double max_range) {
     const ScanArgs args{"insert_scan_endpoints"};
     check_max_range(max_range, args.fn);
     check_origin(grid.geometry(), origin, args);
     check_endpoints(endpoints, 0, endpoints.rows(), args);
+    require_scratch(grid.geometry(), max_range, endpoints.rows(), args.fn);
     const GridGeometry& g = grid.geometry();
     return insert(grid, origin, endpoints.rows(), max_range, [&](long long k) {
         return endpoint_beam(g, origin, Vector2(endpoints(k, 0), endpoints(k, 1)), max_range);
@@ -336,6 +363,7 @@ InsertStats ScanInserter::insert_polar(LogOddsGrid& grid, const Vector2& origin,
     check_max_range(max_range, args.fn);
     check_origin(grid.geometry(), origin, args);
     check_polar_beams(angles_deg, ranges, beam_count, args);
+    require_scratch(grid.geometry(), max_range, beam_count, args.fn);
     return insert(grid, origin, beam_count, max_range, PolarBeams{angles_deg, ranges, max_range});
 }
 
@@ -351,6 +379,7 @@ InsertStats ScanInserter::insert_scans(LogOddsGrid& grid, const PointsView& orig
         check_origin(grid.geometry(), origins.row(i).transpose(), args);
         check_polar_beams(angles_deg + i * beam_count, ranges + i * beam_count, beam_count, args);
     }
+    require_scratch(grid.geometry(), max_range, beam_count, fn);
     InsertStats total;
     for (Eigen::Index i = 0; i < origins.rows(); ++i) {
         add(total, insert(grid, origins.row(i).transpose(), beam_count, max_range,
@@ -370,6 +399,9 @@ InsertStats ScanInserter::insert_endpoint_scans(LogOddsGrid& grid, const PointsV
         check_origin(grid.geometry(), origins.row(i).transpose(), args);
         check_endpoints(endpoints, offsets[i], offsets[i + 1], args);
     }
+    long long most_beams = 0;
+    for (Eigen::Index i = 0; i < origins.rows(); ++i) most_beams = std::max<long long>(most_beams, offsets[i + 1] - offsets[i]);
+    require_scratch(grid.geometry(), max_range, most_beams, fn);
     const GridGeometry& g = grid.geometry();
     InsertStats total;
     for (Eigen::Index i = 0; i < origins.rows(); ++i) {

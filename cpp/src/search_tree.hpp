@@ -22,6 +22,14 @@ inline double distance(const Vector2& a, const Vector2& b) {
     return std::sqrt(dx * dx + dy * dy);
 }
 
+// Bytes one vertex costs at most: its point, parent, cost and child list, its entry in its parent's
+// list and in the nearest-neighbour structure, twice over for the growth of vectors by doubling; and
+// its row of the exported result (PlannerResult's nodes, parents, costs).
+inline constexpr double kVertexBytes =
+    2.0 * (sizeof(Vector2) + sizeof(long long) + sizeof(double) + sizeof(std::vector<std::size_t>) +
+           2 * sizeof(std::size_t)) +
+    sizeof(Vector2) + sizeof(long long) + sizeof(double);
+
 // The structure's distance function reads the vertex array; the index kQuery stands for the point
 // being queried. Not copyable: the structure's distance function holds `this`.
 //

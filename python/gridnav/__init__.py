@@ -26,10 +26,12 @@ from gridnav._core import (
     insert_scan_endpoints,
     insert_scans,
     log_odds_to_probability,
+    memory_limit,
     probability_to_log_odds,
     read_movingai_map,
     read_movingai_scenario,
     segment_is_free,
+    set_memory_limit,
 )
 from gridnav.config import (
     CarmenMappingConfig,
@@ -103,6 +105,7 @@ __all__ = [
     "map_carmen_log",
     "map_ros_bag",
     "map_scans",
+    "memory_limit",
     "parse_scenario",
     "plan",
     "planning_grid",
@@ -115,6 +118,7 @@ __all__ = [
     "run_planning",
     "save_map",
     "segment_is_free",
+    "set_memory_limit",
     "shortest_path",
     "simulated_scans",
     "unknown_length",

@@ -6,7 +6,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'PlannerResult', 'RrtPlanner', 'ScanInserter', 'SensorModel', 'any_angle_optimum', 'cast_ray', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'log_odds_to_probability', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'segment_is_free']
+__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'PlannerResult', 'RrtPlanner', 'ScanInserter', 'SensorModel', 'any_angle_optimum', 'cast_ray', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'log_odds_to_probability', 'memory_limit', 'physical_memory', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'require_memory', 'segment_is_free', 'set_memory_limit']
 class GridGeometry:
     """
     Size, resolution and placement of a grid. Cell (ix, iy) covers
@@ -17,10 +17,11 @@ class GridGeometry:
         """
         Same size, resolution and origin.
         """
-    def __init__(self, width: typing.SupportsInt | typing.SupportsIndex, height: typing.SupportsInt | typing.SupportsIndex, resolution: typing.SupportsFloat | typing.SupportsIndex = 1.0, origin: typing.Any = (0.0, 0.0)) -> None:
+    def __init__(self, width: typing.Any, height: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex = 1.0, origin: typing.Any = (0.0, 0.0)) -> None:
         """
         width, height in cells; resolution in world units per cell; origin = world (x, y) of the
-        corner of cell (0, 0). Raises ValueError for sizes < 1, resolution <= 0, non-finite values.
+        corner of cell (0, 0). Raises TypeError for a size that is not an integer, ValueError for sizes
+        outside [1, 2^31 - 1], resolution <= 0 and non-finite values.
         """
     def __repr__(self) -> str:
         """
@@ -716,6 +717,16 @@ def log_odds_to_probability(log_odds: typing.SupportsFloat | typing.SupportsInde
     """
     p = 1 / (1 + exp(-l)).
     """
+def memory_limit() -> int:
+    """
+    The most bytes one grid, scratch buffer, output array or planner tree may take; a request
+    beyond it raises ValueError before anything is allocated. It starts as GRIDNAV_MEMORY_LIMIT
+    (e.g. '8GB') when that is set, otherwise half of the machine's physical memory.
+    """
+def physical_memory() -> int:
+    """
+    Bytes of physical memory of the machine; 0 when unknown.
+    """
 def probability_to_log_odds(probability: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
     Raises ValueError unless 0 < probability < 1.
@@ -734,10 +745,21 @@ def read_movingai_scenario(path: os.PathLike | str | bytes) -> list[MovingAIQuer
     that cannot be opened, ValueError naming the file and the line for a line without the nine
     fields, a field that is not a number, or a start or goal outside the query's map.
     """
+def require_memory(bytes: typing.SupportsFloat | typing.SupportsIndex, what: str, caller: str) -> None:
+    """
+    Raise ValueError '<caller>: <what> needs N of memory; the limit is M (...)' when bytes exceeds
+    memory_limit(): the check the core makes, for the Python package's own large arrays.
+    """
 def segment_is_free(grid: OccupancyGrid, start: typing.Any, end: typing.Any) -> bool:
     """
     True when the straight segment crosses no occupied cell (the exact traversal from start, exact
     corner crossings stepping in y first) and both ends lie inside the grid.
+    """
+def set_memory_limit(limit: typing.Any) -> None:
+    """
+    Set the memory limit for this process: a number of bytes (int), a text with a decimal unit
+    ('512MB', '8GB', '1.5e9'), or None for the default (GRIDNAV_MEMORY_LIMIT, else half of the
+    physical memory). Raises TypeError or ValueError for anything else.
     """
 INSERT_MODES: tuple = ('per-scan', 'per-beam')
 NEAREST_NEIGHBORS: tuple = ('gnat', 'sqrt-approx', 'linear')

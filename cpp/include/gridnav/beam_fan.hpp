@@ -35,6 +35,9 @@ public:
     std::vector<double> simulate_many(const OccupancyGrid& world, const PosesView& poses) const;
     // The same into a caller's buffer of S * beam_count values.
     void simulate_many(const OccupancyGrid& world, const PosesView& poses, double* ranges_out) const;
+    // Throws MemoryLimitError when the ranges of `scans` scans would exceed the memory limit
+    // (memory_budget.hpp): for a caller that allocates the buffer itself.
+    void require_output_memory(long long scans) const;
 
 private:
     // One scan into ranges_out (beam_count values); the pose has been checked.

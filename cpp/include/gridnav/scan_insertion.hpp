@@ -104,6 +104,9 @@ public:
     const ScanScratch& scratch() const { return scratch_; }
 
 private:
+    // Throws MemoryLimitError (memory_budget.hpp) before the first update when the scratch a scan of
+    // `beams` beams reaching max_range could need on a grid of geometry `g` exceeds the limit.
+    void require_scratch(const GridGeometry& g, double max_range, long long beams, const char* fn) const;
     // Inserts beam_count beams from `origin`, beam(k) giving each; the input has been validated.
     template <class BeamSource>
     InsertStats insert(LogOddsGrid& grid, const Vector2& origin, long long beam_count, double max_range,

@@ -85,9 +85,13 @@ def save_map(path: str | os.PathLike[str], grid: _core.LogOddsGrid, model: _core
 def _member(archive, key: str, source: Path) -> np.ndarray:
     """``archive[key]``, with a damaged member's error naming the file and the key."""
     try:
-        return archive[key]
-    except (zipfile.BadZipFile, zlib.error, EOFError, OSError, ValueError) as exc:
+        value = archive[key]
+    except (zipfile.BadZipFile, zlib.error, EOFError, OSError, ValueError, NotImplementedError) as exc:
+        # NotImplementedError: a member compressed by a method zipfile does not know (a foreign zip).
         raise ValueError(f"{source}: key {key!r} cannot be read, the file is truncated or damaged ({exc})") from None
+    if not isinstance(value, np.ndarray):  # a member without .npy: np.load returns its raw bytes
+        raise ValueError(f"{source}: key {key!r} is not a numpy array: not a map written by gridnav.save_map")
+    return value
 
 
 def _scalar(archive, key: str, source: Path, kinds: str = "fiu") -> float | int:

@@ -67,6 +67,12 @@ def map_scans(grid: _core.LogOddsGrid, inserter: _core.ScanInserter, batches: It
     last of the last batch). ``progress(done, total)`` is called after each call. Raises ValueError
     when there is no scan at all.
     """
+    if total is not None:
+        kept = total // snapshot_every + 1 if snapshot_every > 0 else 1
+        g = grid.geometry
+        # Every kept map but the last is a copy of the grid.
+        _core.require_memory((kept - 1) * g.width * g.height * 4.0,
+                             f"keeping {kept} maps of a {g.width} x {g.height} grid", "map_scans")
     snapshots, steps, poses, angles, ranges = [], [], [], [], []
     done = 0
     batch = None
