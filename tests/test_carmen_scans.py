@@ -14,7 +14,6 @@ from gridnav.config.carmen import OCTOMAP_SENSOR_MODEL
 from gridnav.config.planner_settings import validated
 from gridnav.io.carmen import read_carmen_log
 from gridnav.sources.carmen_scans import (
-    MAX_GRID_BYTES,
     carmen_scans,
     log_grid_geometry,
     miss_as_infinity,
@@ -141,9 +140,9 @@ def test_the_grid_sizing_rule_refuses_bad_values(name, value):
 
 
 def test_a_grid_too_large_is_refused_with_the_size():
-    with pytest.raises(ValueError, match=r"1755\d+ x 1760\d+ cells at 5e-06 m .*coarser --resolution"):
+    with pytest.raises(ValueError, match=r"1755\d+ x 1760\d+ cells at 5e-06 m .* needs .* of memory; the limit is "
+                                         r".*coarser --resolution"):
         log_grid_geometry(survey_carmen_log(INTEL), resolution=5e-6, max_range=30.0, margin=1.0)
-    assert MAX_GRID_BYTES >= 1 << 30
 
 
 def test_the_schema_defaults_are_octomaps():

@@ -10,7 +10,8 @@ namespace gridnav {
 
 CellWalker make_walker(const GridGeometry& g, const Vector2& origin, const Vector2& direction, const char* caller) {
     if (!std::isfinite(origin.x()) || !std::isfinite(origin.y())) {
-        throw std::invalid_argument(std::string(caller) + ": origin must be finite");
+        throw std::invalid_argument(std::string(caller) + ": origin must be finite, got " +
+                                    format_point(origin.x(), origin.y()));
     }
     if (!g.contains_point(origin.x(), origin.y())) {
         throw std::invalid_argument(std::string(caller) + ": origin " + format_point(origin.x(), origin.y()) +
@@ -18,7 +19,8 @@ CellWalker make_walker(const GridGeometry& g, const Vector2& origin, const Vecto
     }
     const double norm = direction.norm();
     if (!std::isfinite(norm) || norm == 0.0) {
-        throw std::invalid_argument(std::string(caller) + ": direction must be finite and non-zero");
+        throw std::invalid_argument(std::string(caller) + ": direction must be finite and non-zero, got " +
+                                    format_point(direction.x(), direction.y()));
     }
     const Vector2 d = norm == 1.0 ? direction : Vector2(direction / norm);
     return CellWalker(g, origin.x(), origin.y(), d.x(), d.y());

@@ -25,10 +25,6 @@ from gridnav import _core
 from gridnav.io.carmen import CarmenReport, LaserScan, read_carmen_log
 from gridnav.sources.scans import ScanBatch
 
-# A dense float32 grid larger than this is refused with a message rather than left to fail in the
-# allocator: a log spanning kilometres at 5 cm wants a coarser resolution.
-MAX_GRID_BYTES = 2 * 1024**3
-
 
 @dataclass(frozen=True)
 class LogSurvey:
@@ -91,7 +87,8 @@ def log_grid_geometry(survey: SurveyedPoses, resolution: float, max_range: float
     (metres per cell). The origin is the lower-left corner; y grows upward.
 
     Raises ValueError for a non-positive resolution or max_range, a negative margin, or a grid
-    above MAX_GRID_BYTES.
+    beyond the memory limit (gridnav.memory_limit): a log spanning kilometres at 5 cm wants a coarser
+    resolution.
     """
     for name, value, ok in (("resolution", resolution, resolution > 0), ("max_range", max_range, max_range > 0),
                             ("margin", margin, margin >= 0)):
@@ -101,13 +98,17 @@ def log_grid_geometry(survey: SurveyedPoses, resolution: float, max_range: float
     reach = max_range + margin
     x0, y0 = survey.pose_min[0] - reach, survey.pose_min[1] - reach
     x1, y1 = survey.pose_max[0] + reach, survey.pose_max[1] + reach
-    width = max(1, math.ceil((x1 - x0) / resolution))
-    height = max(1, math.ceil((y1 - y0) / resolution))
-    megabytes = width * height * 4 / 1e6
-    if width * height * 4 > MAX_GRID_BYTES:
-        raise ValueError(f"{survey.source}: the grid would be {width} x {height} cells at {resolution:g} m "
-                         f"({megabytes:,.0f} MB) for poses spanning {x1 - x0 - 2 * reach:.1f} x "
-                         f"{y1 - y0 - 2 * reach:.1f} m; use a coarser --resolution or a smaller --max-range")
+    span_x, span_y = (x1 - x0) / resolution, (y1 - y0) / resolution
+    if not (math.isfinite(span_x) and math.isfinite(span_y)):  # max_range + margin beyond any grid
+        raise ValueError(f"{survey.source}: the grid would have infinitely many cells at {resolution:g} m (max_range "
+                         f"{max_range:g} + margin {margin:g}); use a smaller --max-range or --margin")
+    width = max(1, math.ceil(span_x))
+    height = max(1, math.ceil(span_y))
+    try:
+        _core.require_memory(float(width) * float(height) * 4.0, f"the grid of {width} x {height} cells at {resolution:g} m for poses "
+                             f"spanning {x1 - x0 - 2 * reach:.1f} x {y1 - y0 - 2 * reach:.1f} m", str(survey.source))
+    except ValueError as exc:
+        raise ValueError(f"{exc}; use a coarser --resolution or a smaller --max-range") from None
     return _core.GridGeometry(width, height, resolution, (x0, y0))
 
 
@@ -149,5 +150,5 @@ def _batch(first: int, scans: list[LaserScan], max_range: float, no_return: floa
     return ScanBatch(first, poses[:, :2].copy(), angles_deg, ranges, poses)
 
 
-__all__ = ["LogSurvey", "MAX_GRID_BYTES", "SurveyedPoses", "carmen_scans", "log_grid_geometry", "miss_as_infinity",
+__all__ = ["LogSurvey", "SurveyedPoses", "carmen_scans", "log_grid_geometry", "miss_as_infinity",
            "survey_carmen_log"]
