@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -130,6 +131,28 @@ inline double real_number(py::handle obj, const char* fn, const char* arg) {
         throw py::value_error(where(fn, arg) + " must be a number that fits a double, got " + std::string(py::str(obj)));
     }
     return v;
+}
+
+// A cell index (ix or iy): any Python integer; one beyond int range lies outside every grid and
+// raises IndexError here, as an index outside the grid does in the core.
+inline int index_arg(py::handle obj, const char* fn, const char* arg) {
+    constexpr long long kMin = std::numeric_limits<int>::min(), kMax = std::numeric_limits<int>::max();
+    try {
+        return static_cast<int>(integer_in(obj, kMin, kMax, "", fn, arg));
+    } catch (const py::value_error&) {
+        throw py::index_error(where(fn, arg) + " = " + std::string(py::str(obj)) + " lies outside the grid");
+    }
+}
+
+// A log-odds value as the grid stores it (float32): a finite double beyond float range would become
+// infinite on the way, so it is refused naming the argument; inf and nan pass for the core to judge.
+inline float float32_arg(double v, const char* fn, const char* arg) {
+    const float f = static_cast<float>(v);
+    if (std::isfinite(v) && !std::isfinite(f)) {
+        throw py::value_error(where(fn, arg) + " = " + format_number(v) + " lies beyond the float32 range of log-odds (" +
+                              format_number(std::numeric_limits<float>::max()) + ")");
+    }
+    return f;
 }
 
 inline double finite_number(double v, const char* fn, const char* arg) {

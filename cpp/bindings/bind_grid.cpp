@@ -56,6 +56,8 @@ py::array_t<T> filled_by(const LogOddsGrid& g, void (LogOddsGrid::*fill)(T*) con
     return out;
 }
 
+Cell cell_arg(py::handle ix, py::handle iy, const char* fn) { return Cell{index_arg(ix, fn, "ix"), index_arg(iy, fn, "iy")}; }
+
 UnknownPolicy parse_unknown(const std::string& s) {
     if (s == "free") return UnknownPolicy::Free;
     if (s == "occupied") return UnknownPolicy::Occupied;
@@ -154,8 +156,11 @@ void bind_grid(py::module_& m) {
                             "Threads: any number of calls may read a grid at once, but an update (an insertion,\n"
                             "set_log_odds, set_clamping, reset) overlaps no other call on the same grid: the later\n"
                             "call raises RuntimeError instead of waiting. The log_odds view is not guarded.")
-        .def(py::init<const GridGeometry&, float, float, float>(), py::arg("geometry"),
-             py::arg("prior_log_odds") = 0.0f, py::arg("clamp_min") = LogOddsGrid::kDefaultClampMin,
+        .def(py::init([](const GridGeometry& g, double prior, double lo, double hi) {
+                 return LogOddsGrid(g, float32_arg(prior, "LogOddsGrid", "prior_log_odds"),
+                                    float32_arg(lo, "LogOddsGrid", "clamp_min"), float32_arg(hi, "LogOddsGrid", "clamp_max"));
+             }),
+             py::arg("geometry"), py::arg("prior_log_odds") = 0.0, py::arg("clamp_min") = LogOddsGrid::kDefaultClampMin,
              py::arg("clamp_max") = LogOddsGrid::kDefaultClampMax,
              "Every cell starts at prior_log_odds; updates are clamped to [clamp_min, clamp_max].\n"
              "Raises ValueError unless clamp_min <= prior_log_odds <= clamp_max.")
@@ -165,9 +170,11 @@ void bind_grid(py::module_& m) {
         .def_property_readonly("clamp_min", &LogOddsGrid::clamp_min, "Lower clamping bound of every update.")
         .def_property_readonly("clamp_max", &LogOddsGrid::clamp_max, "Upper clamping bound of every update.")
         .def("set_clamping",
-             [](LogOddsGrid& g, float lo, float hi) {
+             [](LogOddsGrid& g, double lo, double hi) {
+                 const float clamp_min = float32_arg(lo, "LogOddsGrid.set_clamping", "clamp_min");
+                 const float clamp_max = float32_arg(hi, "LogOddsGrid.set_clamping", "clamp_max");
                  const GridClaim claim(g, GridClaim::Kind::Update);
-                 g.set_clamping(lo, hi);
+                 g.set_clamping(clamp_min, clamp_max);
              },
              py::arg("clamp_min"), py::arg("clamp_max"),
              "New clamping bounds for later updates; existing values are kept. Raises ValueError unless\n"
@@ -180,21 +187,26 @@ void bind_grid(py::module_& m) {
         .def("known_mask", [](const LogOddsGrid& g) { return filled_by(g, &LogOddsGrid::fill_known_mask, "LogOddsGrid.known_mask"); },
              "A new bool array (height, width): True where a cell is known, i.e. differs from the prior.")
         .def("get_log_odds",
-             [](const LogOddsGrid& g, int ix, int iy) {
+             [](const LogOddsGrid& g, py::handle ix, py::handle iy) {
+                 const Cell c = cell_arg(ix, iy, "LogOddsGrid.get_log_odds");
                  const GridClaim claim(g, GridClaim::Kind::Read);
-                 return g.log_odds(Cell{ix, iy});
+                 return g.log_odds(c);
              },
              py::arg("ix"), py::arg("iy"), "Raises IndexError outside the grid.")
         .def("set_log_odds",
-             [](LogOddsGrid& g, int ix, int iy, float v) {
+             [](LogOddsGrid& g, py::handle ix, py::handle iy, py::handle v) {
+                 const char* fn = "LogOddsGrid.set_log_odds";
+                 const Cell c = cell_arg(ix, iy, fn);
+                 const float value = float32_arg(real_number(v, fn, "value"), fn, "value");
                  const GridClaim claim(g, GridClaim::Kind::Update);
-                 g.set_log_odds(Cell{ix, iy}, v);
+                 g.set_log_odds(c, value);
              },
              py::arg("ix"), py::arg("iy"), py::arg("value"), "Raises IndexError outside the grid.")
         .def("probability",
-             [](const LogOddsGrid& g, int ix, int iy) {
+             [](const LogOddsGrid& g, py::handle ix, py::handle iy) {
+                 const Cell c = cell_arg(ix, iy, "LogOddsGrid.probability");
                  const GridClaim claim(g, GridClaim::Kind::Read);
-                 return g.probability(Cell{ix, iy});
+                 return g.probability(c);
              },
              py::arg("ix"), py::arg("iy"), "Raises IndexError outside the grid.")
         .def("reset",
@@ -253,9 +265,11 @@ void bind_grid(py::module_& m) {
              py::arg("y_max"),
              "Occupy every cell whose centre lies in the closed box (world units), the cells of\n"
              "GridGeometry.cells_in_box; returns their count.")
-        .def("occupied", [](const OccupancyGrid& g, int ix, int iy) { return g.occupied(Cell{ix, iy}); },
+        .def("occupied",
+             [](const OccupancyGrid& g, py::handle ix, py::handle iy) { return g.occupied(cell_arg(ix, iy, "OccupancyGrid.occupied")); },
              py::arg("ix"), py::arg("iy"), "Raises IndexError outside the grid.")
-        .def("set_occupied", [](OccupancyGrid& g, int ix, int iy, bool v) { g.set_occupied(Cell{ix, iy}, v); },
+        .def("set_occupied",
+             [](OccupancyGrid& g, py::handle ix, py::handle iy, bool v) { g.set_occupied(cell_arg(ix, iy, "OccupancyGrid.set_occupied"), v); },
              py::arg("ix"), py::arg("iy"), py::arg("value"), "Raises IndexError outside the grid.")
         .def("is_free_point", &OccupancyGrid::is_free_point, py::arg("x"), py::arg("y"),
              "True for a point inside the grid on a free cell.")

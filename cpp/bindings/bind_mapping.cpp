@@ -3,6 +3,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -219,7 +220,12 @@ void bind_mapping(py::module_& m) {
 
     py::class_<BeamFan>(m, "BeamFan",
                         "A fan of beams centred on a heading. Angles in degrees, measured from +x toward +y.")
-        .def(py::init<int, double, double>(), py::arg("beam_count"), py::arg("step_deg"), py::arg("max_range"),
+        .def(py::init([](py::handle beams, double step_deg, double max_range) {
+                 const int n = static_cast<int>(integer_in(beams, 1, std::numeric_limits<int>::max(), "beams", "BeamFan",
+                                                           "beam_count"));
+                 return BeamFan(n, step_deg, max_range);
+             }),
+             py::arg("beam_count"), py::arg("step_deg"), py::arg("max_range"),
              "beam_count beams step_deg apart, centred on the heading, each measuring up to max_range.\n"
              "Raises ValueError for beam_count < 1, a non-finite step or max_range <= 0.")
         .def_property_readonly("beam_count", &BeamFan::beam_count, "Number of beams.")

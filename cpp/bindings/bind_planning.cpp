@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,7 +61,7 @@ std::uint64_t parse_seed(py::handle h) {
 
 // The core's validate() checks the values; only the conversions of names and of None happen here.
 PlannerOptions make_options(const std::string& planner, const std::string& nearest, double step, double goal_bias,
-                            double goal_radius, long long max_iterations, double time_limit,
+                            double goal_radius, py::handle max_iterations, double time_limit,
                             std::optional<bool> keep_running, std::optional<double> gamma, double robot_radius,
                             py::handle seed, bool shortcut) {
     PlannerOptions o;
@@ -73,7 +74,14 @@ PlannerOptions make_options(const std::string& planner, const std::string& neare
     o.step = step;
     o.goal_bias = goal_bias;
     o.goal_radius = goal_radius;
-    o.max_iterations = max_iterations;
+    // The type and the 64-bit range here (pybind11's own conversion names neither); >= 1 in validate().
+    try {
+        o.max_iterations = integer_in(max_iterations, std::numeric_limits<long long>::min(),
+                                      std::numeric_limits<long long>::max(), "", "RrtPlanner", "max_iterations");
+    } catch (const py::value_error&) {
+        throw py::value_error("RrtPlanner: max_iterations must be >= 1 and at most 2^63 - 1, got " +
+                              std::string(py::str(max_iterations)));
+    }
     o.time_limit_s = time_limit;
     o.keep_running = keep_running.value_or(default_keep_running(o.planner));
     o.gamma = gamma;
@@ -220,7 +228,7 @@ void bind_planning(py::module_& m) {
                                "by the exact traversal and OMPL's nearest-neighbour structures.");
     // keep_alive: without a robot radius the planner reads the caller's grid, not a copy.
     rrt.def(py::init([](const OccupancyGrid& grid, const std::string& planner, const std::string& nearest,
-                         double step, double goal_bias, double goal_radius, long long max_iterations,
+                         double step, double goal_bias, double goal_radius, py::handle max_iterations,
                          double time_limit, std::optional<bool> keep_running, std::optional<double> gamma,
                          double robot_radius, py::handle seed, bool shortcut) {
                  const PlannerOptions o = make_options(planner, nearest, step, goal_bias, goal_radius, max_iterations,

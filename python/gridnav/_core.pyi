@@ -17,7 +17,7 @@ class GridGeometry:
         """
         Same size, resolution and origin.
         """
-    def __init__(self, width: typing.Any, height: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex = 1.0, origin: typing.Any = (0.0, 0.0)) -> None:
+    def __init__(self, width: typing.Any, height: typing.Any, resolution: typing.Any = 1.0, origin: typing.Any = (0.0, 0.0)) -> None:
         """
         width, height in cells; resolution in world units per cell; origin = world (x, y) of the
         corner of cell (0, 0). Raises TypeError for a size that is not an integer, ValueError for sizes
@@ -93,7 +93,7 @@ class LogOddsGrid:
         Every cell starts at prior_log_odds; updates are clamped to [clamp_min, clamp_max].
         Raises ValueError unless clamp_min <= prior_log_odds <= clamp_max.
         """
-    def get_log_odds(self, ix: typing.SupportsInt | typing.SupportsIndex, iy: typing.SupportsInt | typing.SupportsIndex) -> float:
+    def get_log_odds(self, ix: typing.Any, iy: typing.Any) -> float:
         """
         Raises IndexError outside the grid.
         """
@@ -105,7 +105,7 @@ class LogOddsGrid:
         """
         A new float64 array (height, width) of occupancy probabilities.
         """
-    def probability(self, ix: typing.SupportsInt | typing.SupportsIndex, iy: typing.SupportsInt | typing.SupportsIndex) -> float:
+    def probability(self, ix: typing.Any, iy: typing.Any) -> float:
         """
         Raises IndexError outside the grid.
         """
@@ -118,7 +118,7 @@ class LogOddsGrid:
         New clamping bounds for later updates; existing values are kept. Raises ValueError unless
         clamp_min <= prior_log_odds <= clamp_max.
         """
-    def set_log_odds(self, ix: typing.SupportsInt | typing.SupportsIndex, iy: typing.SupportsInt | typing.SupportsIndex, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def set_log_odds(self, ix: typing.Any, iy: typing.Any, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
         Raises IndexError outside the grid.
         """
@@ -181,11 +181,11 @@ class OccupancyGrid:
         """
         True for a point inside the grid on a free cell.
         """
-    def occupied(self, ix: typing.SupportsInt | typing.SupportsIndex, iy: typing.SupportsInt | typing.SupportsIndex) -> bool:
+    def occupied(self, ix: typing.Any, iy: typing.Any) -> bool:
         """
         Raises IndexError outside the grid.
         """
-    def set_occupied(self, ix: typing.SupportsInt | typing.SupportsIndex, iy: typing.SupportsInt | typing.SupportsIndex, value: bool) -> None:
+    def set_occupied(self, ix: typing.Any, iy: typing.Any, value: bool) -> None:
         """
         Raises IndexError outside the grid.
         """
@@ -255,7 +255,7 @@ class BeamFan:
     """
     A fan of beams centred on a heading. Angles in degrees, measured from +x toward +y.
     """
-    def __init__(self, beam_count: typing.SupportsInt | typing.SupportsIndex, step_deg: typing.SupportsFloat | typing.SupportsIndex, max_range: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, beam_count: typing.Any, step_deg: typing.SupportsFloat | typing.SupportsIndex, max_range: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
         beam_count beams step_deg apart, centred on the heading, each measuring up to max_range.
         Raises ValueError for beam_count < 1, a non-finite step or max_range <= 0.
@@ -471,7 +471,7 @@ class RrtPlanner:
     any-angle optimum for a point robot on an OccupancyGrid, with straight edges checked
     by the exact traversal and OMPL's nearest-neighbour structures.
     """
-    def __init__(self, grid: OccupancyGrid, *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.SupportsInt | typing.SupportsIndex, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, robot_radius: typing.SupportsFloat | typing.SupportsIndex, seed: typing.Any, shortcut: bool) -> None:
+    def __init__(self, grid: OccupancyGrid, *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.Any, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, robot_radius: typing.SupportsFloat | typing.SupportsIndex, seed: typing.Any, shortcut: bool) -> None:
         """
         Every option is a required keyword argument.
         planner: 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or 'any-angle' (PLANNERS).
@@ -624,7 +624,8 @@ class MovingAIQuery:
     @property
     def map(self) -> str:
         """
-        The map's name as the scenario gives it, e.g. 'maps/dao/arena.map'.
+        The map's name as the scenario gives it, e.g. 'maps/dao/arena.map' (bytes that are
+        not UTF-8 read as U+FFFD).
         """
     @property
     def map_height(self) -> int:

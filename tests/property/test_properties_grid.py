@@ -74,9 +74,12 @@ def test_log_odds_grid_is_valid_or_refused(g, prior, lo, hi):
         grid = gridnav.LogOddsGrid(g, prior, lo, hi)
     except INPUT_ERRORS as exc:
         assert "LogOddsGrid" in str(exc)
-        with np.errstate(over="ignore"):  # pybind11 passes a double beyond float range on as inf
+        with np.errstate(over="ignore"):
             p, a, b = (np.float32(v) for v in (prior, lo, hi))
-        assert not (np.isfinite(p) and a <= p <= b)
+            overflows = any(math.isfinite(v) and np.isinf(np.float32(v)) for v in (prior, lo, hi))
+        assert overflows or not (np.isfinite(p) and a <= p <= b)
+        if overflows:
+            assert "beyond the float32 range" in str(exc)
         return
     assert grid.clamp_min <= grid.prior_log_odds <= grid.clamp_max
     assert not grid.known_mask().any()
@@ -91,7 +94,8 @@ def test_cell_access_round_trips_or_is_refused(g, ix, iy, value):
     grid = gridnav.LogOddsGrid(g)
     try:
         grid.set_log_odds(ix, iy, value)
-    except INPUT_ERRORS:
+    except INPUT_ERRORS as exc:
+        assert str(exc).startswith("LogOddsGrid.set_log_odds"), str(exc)
         assert not grid.known_mask().any()  # nothing written
         return
     assert 0 <= ix < g.width and 0 <= iy < g.height
