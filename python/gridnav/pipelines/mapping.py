@@ -68,7 +68,7 @@ def map_scans(grid: _core.LogOddsGrid, inserter: _core.ScanInserter, batches: It
     when there is no scan at all.
     """
     if total is not None:
-        kept = total // snapshot_every + 1 if snapshot_every > 0 else 1
+        kept = total // snapshot_every + (total % snapshot_every > 0) if snapshot_every > 0 else 1
         g = grid.geometry
         # Every kept map but the last is a copy of the grid.
         _core.require_memory((kept - 1) * g.width * g.height * 4.0,
