@@ -11,7 +11,7 @@
 namespace gridnav {
 
 GridGeometry::GridGeometry(int width, int height, double resolution, double origin_x, double origin_y)
-    : width_(width), height_(height), resolution_(resolution), origin_x_(origin_x), origin_y_(origin_y) {
+    : width_(width), height_(height), resolution_(resolution), origin_x_(origin_x), origin_y_(origin_y), precise_(false) {
     if (width < 1 || height < 1) {
         throw std::invalid_argument("GridGeometry: width and height must be >= 1, got " + std::to_string(width) +
                                     " x " + std::to_string(height));
@@ -23,6 +23,9 @@ GridGeometry::GridGeometry(int width, int height, double resolution, double orig
     if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
         throw std::invalid_argument("GridGeometry: origin must be finite, got " + format_point(origin_x, origin_y));
     }
+    const double largest = std::max({std::abs(origin_x), std::abs(origin_y), std::abs(origin_x + width * resolution),
+                                     std::abs(origin_y + height * resolution)});
+    precise_ = resolution >= largest * kPreciseRelativeResolution;  // false for an infinite extent
 }
 
 bool GridGeometry::contains_point(double x, double y) const {

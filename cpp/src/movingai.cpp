@@ -18,14 +18,14 @@ namespace gridnav {
 namespace {
 
 // A line as an error message quotes it: in quotes, long lines cut short.
-// The start of a line for a message, quoted, with every byte that is not printable ASCII as \xNN:
+// The start of a line for a message, quoted, with every byte that is not printable ASCII or a tab as \xNN:
 // a damaged file's bytes must not make the message itself invalid text (Python could not decode it).
 std::string excerpt(const std::string& text) {
     constexpr std::size_t kMax = 40;
     std::string out = "'";
     for (std::size_t i = 0; i < text.size() && i < kMax; ++i) {
         const unsigned char c = static_cast<unsigned char>(text[i]);
-        if (c >= 0x20 && c < 0x7f) {
+        if ((c >= 0x20 && c < 0x7f) || c == '\t') {
             out += static_cast<char>(c);
         } else {
             char buf[8];

@@ -186,11 +186,13 @@ double default_rrt_star_gamma(double free_area) {
 
 namespace {
 
-// Refuses a budget whose trees could outgrow the memory limit, before anything is built: every
-// sample adds at most one vertex to a tree (RRT-Connect: one to each of its two trees, give or take
-// the greedy steps of its connect, which the time budget bounds).
+// Refuses an iteration budget whose trees could outgrow the memory limit, before anything is built:
+// every sample adds at most one vertex to a tree (RRT-Connect: one to each of its two trees, give or
+// take the greedy steps of its connect). With a finite time limit the clock may end the run long
+// before the iteration budget (a budget of 10^12 samples and 1 s is a way to run for a second), so
+// the tree is then checked as it grows instead (Tree::add).
 void require_tree_memory(const PlannerOptions& o) {
-    if (o.planner == PlannerType::AnyAngle) return;
+    if (o.planner == PlannerType::AnyAngle || std::isfinite(o.time_limit_s)) return;
     const double trees = o.planner == PlannerType::RrtConnect ? 2.0 : 1.0;
     const double vertices = trees * (static_cast<double>(o.max_iterations) + 1.0);
     require_memory(vertices * detail::kVertexBytes,

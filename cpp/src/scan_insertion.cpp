@@ -131,6 +131,8 @@ struct PolarBeams {
     }
 };
 
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
 // The side of the marks window of a scan reaching max_range from anywhere in a grid side `side`
 // cells long, as insert_per_scan sizes it (rows a power of two long when `pow2`).
 double window_side(double max_range, double resolution, int side, bool pow2) {
@@ -212,11 +214,16 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
     // power of two long, so that a window index is a shift and an or.
     const double res = g.resolution();
     const int largest_side = std::max(g.width(), g.height());
-    const double reach_cells = std::ceil(max_range / res) + 1.0;  // +inf for an unbounded range
+    // On a grid its coordinates do not resolve, the walk's rounding is not bounded by a cell: the
+    // window is then the whole grid, and so is the box below.
+    const double reach_cells = g.precise() ? std::ceil(max_range / res) + 1.0 : kInfinity;  // +inf: unbounded
     const int reach = reach_cells < largest_side ? static_cast<int>(reach_cells) : largest_side;
     const Cell oc = g.world_to_cell(origin.x(), origin.y());
-    const int wx0 = std::max(0, oc.ix - reach), wx1 = std::min(g.width() - 1, oc.ix + reach);
-    const int wy0 = std::max(0, oc.iy - reach), wy1 = std::min(g.height() - 1, oc.iy + reach);
+    // In 64 bits: a cell index plus a reach as long as a side can exceed int on a grid over 2^30 wide.
+    const long long r = reach;
+    const int wx0 = static_cast<int>(std::max(0LL, oc.ix - r)), wx1 = static_cast<int>(std::min(width - 1, oc.ix + r));
+    const int wy0 = static_cast<int>(std::max(0LL, oc.iy - r));
+    const int wy1 = static_cast<int>(std::min(static_cast<long long>(g.height()) - 1, oc.iy + r));
     int row_shift = 0;
     while ((1LL << row_shift) < wx1 - wx0 + 1) ++row_shift;
     const std::size_t window_cells = static_cast<std::size_t>(wy1 - wy0 + 1) << row_shift;
@@ -233,7 +240,7 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
     double visit_bound = 0.0;
     for (const BeamType& beam : beams) {
         const Beam& b = distance_part(beam);
-        if (!std::isfinite(b.length)) {  // an unbounded miss: the whole window
+        if (!std::isfinite(b.length) || !g.precise()) {  // an unbounded miss: the whole window
             box_x0 = wx0;
             box_x1 = wx1;
             box_y0 = wy0;
@@ -332,8 +339,9 @@ void ScanInserter::require_scratch(const GridGeometry& g, double max_range, long
     if (mode_ != InsertMode::PerScan) return;
     // The marks window at its largest (a scan in the middle of the grid) and the list of distinct
     // cells, which insert_per_scan keeps only while it is under a third of the window.
-    const double rows = window_side(max_range, g.resolution(), g.height(), false);
-    const double cols = window_side(max_range, g.resolution(), g.width(), true);
+    const double reach = g.precise() ? max_range : kInfinity;  // as insert_per_scan sizes it
+    const double rows = window_side(reach, g.resolution(), g.height(), false);
+    const double cols = window_side(reach, g.resolution(), g.width(), true);
     const double marks = rows * cols * sizeof(ScanScratch::Mark);
     const double found = (rows * cols / kSweepCellsPerVisit + 1.0) * sizeof(std::size_t);
     const double beam_bytes = static_cast<double>(beams) * std::max(sizeof(Beam), sizeof(EndpointBeam));

@@ -1,12 +1,15 @@
 #include "search_tree.hpp"
 
 #include <algorithm>
+#include <string>
 
 // OMPL 1.5.2's GNAT header uses std::cout without including <iostream>.
 #include <iostream>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
+
+#include "gridnav/memory_budget.hpp"
 
 namespace gridnav::detail {
 
@@ -27,6 +30,10 @@ Tree::Tree(NearestNeighborsType type) : type_(type) {
 
 std::size_t Tree::add(const Vector2& p, long long parent, double cost) {
     const std::size_t i = points_.size();
+    if (i == points_.capacity()) {  // the vectors are about to grow: by doubling, as std::vector does
+        const double next = std::max(16.0, 2.0 * static_cast<double>(i));
+        require_memory(next * kVertexBytes, "growing a tree of " + std::to_string(i) + " vertices", "RrtPlanner.plan");
+    }
     points_.push_back(p);
     parents_.push_back(parent);
     costs_.push_back(cost);

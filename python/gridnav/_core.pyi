@@ -118,7 +118,7 @@ class LogOddsGrid:
         New clamping bounds for later updates; existing values are kept. Raises ValueError unless
         clamp_min <= prior_log_odds <= clamp_max.
         """
-    def set_log_odds(self, ix: typing.Any, iy: typing.Any, value: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def set_log_odds(self, ix: typing.Any, iy: typing.Any, value: typing.Any) -> None:
         """
         Raises IndexError outside the grid.
         """

@@ -2,6 +2,7 @@
 // needed and the limit in the message; the limit can be set and restored.
 #include <doctest/doctest.h>
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -96,11 +97,12 @@ TEST_CASE("a per-scan window of scratch beyond the limit is refused before the g
     CHECK_NOTHROW(per_beam.insert_polar(grid, Vector2(1000.5, 1000.5), &angle, &range, 1, 1e9));
 }
 
-TEST_CASE("a planner whose tree could outgrow the limit is refused at construction") {
+TEST_CASE("a planner whose iteration budget alone could outgrow the limit is refused at construction") {
     const OccupancyGrid grid(GridGeometry(100, 100, 1.0, 0.0, 0.0));
     const LimitFor limit(100'000'000);
     PlannerOptions o;
     o.max_iterations = 1'000'000'000;
+    o.time_limit_s = std::numeric_limits<double>::infinity();
     CHECK_THROWS_WITH_AS(RrtPlanner(grid, o), doctest::Contains("RrtPlanner: a tree of max_iterations + 1 = 1000000001 vertices needs"),
                          MemoryLimitError);
     o.planner = PlannerType::AnyAngle;  // no tree
@@ -108,6 +110,24 @@ TEST_CASE("a planner whose tree could outgrow the limit is refused at constructi
     o.planner = PlannerType::Rrt;
     o.max_iterations = 10'000;
     CHECK_NOTHROW(RrtPlanner(grid, o));
+    // A time limit may end the run first: the budget is then no reason to refuse the planner.
+    o.max_iterations = 1'000'000'000'000;
+    o.time_limit_s = 0.01;
+    CHECK_NOTHROW(RrtPlanner(grid, o));
+}
+
+TEST_CASE("a tree that outgrows the limit while the clock runs is refused before it grows") {
+    const OccupancyGrid grid(GridGeometry(100, 100, 1.0, 0.0, 0.0));
+    const LimitFor limit(100'000);
+    PlannerOptions o;
+    o.planner = PlannerType::RrtStar;
+    o.keep_running = true;
+    o.max_iterations = 100'000;
+    o.time_limit_s = 600.0;
+    o.step = 2.0;
+    const RrtPlanner planner(grid, o);
+    CHECK_THROWS_WITH_AS(planner.plan(Vector2(1.5, 1.5), Vector2(98.5, 98.5)),
+                         doctest::Contains("RrtPlanner.plan: growing a tree of 512 vertices needs"), MemoryLimitError);
 }
 
 TEST_CASE("a beam fan refuses scans and simulation outputs beyond the limit") {

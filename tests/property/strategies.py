@@ -62,3 +62,17 @@ def free_point(draw, grid: gridnav.OccupancyGrid):
     fx = draw(st.floats(0.05, 0.95))
     fy = draw(st.floats(0.05, 0.95))
     return g.origin[0] + (ix + fx) * g.resolution, g.origin[1] + (iy + fy) * g.resolution
+
+
+@st.composite
+def extreme_geometries(draw, max_side: int = 12):
+    """Grids anywhere and of any cell size a double can hold: most are refused (cells too fine for
+    their coordinates), the rest must work like any other."""
+    w = draw(st.integers(1, max_side))
+    h = draw(st.integers(1, max_side))
+    res = draw(st.floats(1e-300, 1e300))
+    origin = (draw(st.floats(-1e300, 1e300)), draw(st.floats(-1e300, 1e300)))
+    try:
+        return gridnav.GridGeometry(w, h, res, origin)
+    except ValueError:
+        return None

@@ -14,7 +14,7 @@ from hypothesis.extra import numpy as hnp
 
 import gridnav
 from counting import INPUT_ERRORS, tried
-from strategies import any_float, any_int, geometries, not_a_number
+from strategies import any_float, any_int, extreme_geometries, geometries, not_a_number
 
 sizes = st.one_of(any_int, not_a_number, st.floats(allow_nan=True), st.booleans())
 
@@ -179,3 +179,20 @@ def test_grids_beyond_the_memory_limit_are_refused_before_allocation(width, heig
                 make(g)
         else:
             assert make(g).geometry == g
+
+
+@settings(max_examples=300)
+@given(g=extreme_geometries(), data=st.data())
+def test_grids_anywhere_keep_their_cells_apart(g, data):
+    tried()
+    if g is None:
+        return
+    ox, oy = g.origin
+    largest = max(abs(ox), abs(oy), abs(ox + g.width * g.resolution), abs(oy + g.height * g.resolution))
+    if g.resolution < largest * 2.0**-32:  # coordinates that do not resolve the cells (GridGeometry::precise)
+        return
+    ix = data.draw(st.integers(0, g.width - 1))
+    iy = data.draw(st.integers(0, g.height - 1))
+    x, y = g.cell_center(ix, iy)
+    assert g.world_to_cell(x, y) == (ix, iy)
+    assert g.contains_point(x, y)

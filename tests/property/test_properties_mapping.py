@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 import gridnav
 from counting import INPUT_ERRORS, tried
-from strategies import any_float, finite_float, geometries, not_a_number, occupancy_grids, point_in
+from strategies import any_float, extreme_geometries, finite_float, geometries, not_a_number, occupancy_grids, point_in
 
 MODEL = gridnav.SensorModel(0.9, -0.7)
 MODES = st.one_of(st.sampled_from(["per-scan", "per-beam", "per_scan", "per_beam"]), st.text(max_size=9))
@@ -236,3 +236,63 @@ def test_beam_fans_are_valid_or_refused(beams, step, max_range):
         return
     assert fan.beam_count == beams >= 1 and fan.max_range > 0 and math.isfinite(fan.step_deg)
     assert len(fan.angles_deg(0.0)) == beams
+
+
+@settings(max_examples=300)
+@given(g=geometries(), data=st.data(), mode=st.sampled_from(["per-scan", "per-beam"]))
+def test_a_bad_scan_anywhere_in_a_batch_leaves_the_grid_untouched(g, data, mode):
+    tried()
+    s = data.draw(st.integers(1, 4))
+    b = data.draw(st.integers(0, 5))
+    origins = [list(point_in(data.draw, g)) for _ in range(s)]
+    angles = [[data.draw(st.floats(-360, 360)) for _ in range(b)] for _ in range(s)]
+    ranges = [[data.draw(st.floats(0, 30)) for _ in range(b)] for _ in range(s)]
+    # One defect somewhere: a value, a shape, a dtype or the max range.
+    defect = data.draw(st.sampled_from(["origin", "angle", "range", "shape", "dtype", "max_range", "none"]))
+    i = data.draw(st.integers(0, s - 1))
+    if defect == "origin":
+        origins[i] = [data.draw(st.one_of(any_float, st.floats(-1e9, 1e9))), data.draw(any_float)]
+    elif defect == "angle" and b:
+        angles[i][data.draw(st.integers(0, b - 1))] = data.draw(st.sampled_from([math.nan, math.inf, -math.inf]))
+    elif defect == "range" and b:
+        ranges[i][data.draw(st.integers(0, b - 1))] = data.draw(st.sampled_from([math.nan, -1.0, -math.inf, -1e-300]))
+    elif defect == "shape":
+        ranges = [row + [1.0] for row in ranges]
+    max_range = data.draw(st.one_of(st.floats(0.1, 40), any_float)) if defect == "max_range" else 20.0
+    o = np.array(origins, dtype=np.float64)
+    a = np.array(angles, dtype=np.float64).reshape(s, b)
+    r = np.array(ranges, dtype=np.float64).reshape(s, -1)
+    if defect == "dtype":
+        a = a.astype(str)
+    grid = gridnav.LogOddsGrid(g)
+    try:
+        gridnav.ScanInserter(MODEL, mode).insert_scans(grid, o, a, r, max_range)
+    except INPUT_ERRORS as exc:
+        assert str(exc).startswith(("insert_scans", "ScanInserter")), str(exc)
+        assert not grid.known_mask().any(), "a refused batch changed the grid"
+        return
+    check_invariants(grid, o, max_range)
+
+
+@settings(max_examples=400)
+@given(g=extreme_geometries(), data=st.data(), mode=st.sampled_from(["per-scan", "per-beam"]))
+def test_scans_on_grids_anywhere_stay_inside_the_grid(g, data, mode):
+    tried()
+    if g is None:
+        return
+    origin = point_in(data.draw, g)
+    b = data.draw(st.integers(1, 6))
+    angles = data.draw(st.lists(st.floats(-1e6, 1e6), min_size=b, max_size=b))
+    ranges = data.draw(st.lists(st.one_of(st.floats(0, 1e308), st.just(math.inf), st.just(0.0)), min_size=b, max_size=b))
+    max_range = data.draw(st.floats(1e-300, 1e308))
+    grid = gridnav.LogOddsGrid(g)
+    gridnav.insert_scan(grid, MODEL, origin, angles, ranges, max_range, mode)
+    lo = grid.log_odds
+    assert np.all((lo >= grid.clamp_min) & (lo <= grid.clamp_max))
+    ends = [(origin[0] + 0.5 * g.resolution, origin[1])] if g.contains_point(origin[0] + 0.5 * g.resolution, origin[1]) else []
+    endpoints = np.array([*ends, *[(origin[0] + r * math.cos(a), origin[1] + r * math.sin(a))
+                                   for a, r in zip(angles, ranges) if math.isfinite(r)]], dtype=np.float64).reshape(-1, 2)
+    endpoints = endpoints[np.all(np.isfinite(endpoints), axis=1)]
+    gridnav.insert_scan_endpoints(grid, MODEL, origin, endpoints, max_range, mode)
+    cells, entry, _ = gridnav.cast_ray(g, origin, gridnav.direction_from_degrees(angles[0]), max_range)
+    assert len(cells) <= g.width + g.height

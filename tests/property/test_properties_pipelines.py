@@ -277,3 +277,29 @@ def test_bags_of_generated_messages_map_or_are_refused_naming_the_bag(data, tmp_
         return
     event("mapped")
     check_invariants(result.grid, result.poses[:, :2], config.max_range)
+
+
+@settings(max_examples=100)
+@given(data=st.data())
+def test_generated_carmen_logs_map_or_are_refused_naming_the_file(data, tmp_path_factory):
+    tried()
+    lines = []
+    for k in range(data.draw(st.integers(0, 5))):
+        n = data.draw(st.sampled_from([180, 181, 360, 361]))
+        ranges = data.draw(st.lists(st.one_of(st.floats(0, 60), st.sampled_from([81.83, 0.0, 1e300])), min_size=n,
+                                    max_size=n))
+        pose = (data.draw(st.one_of(st.floats(-20, 20), st.floats(-1e12, 1e12))), data.draw(st.floats(-20, 20)),
+                data.draw(st.floats(-7, 7)))
+        lines.append(" ".join(str(v) for v in ["FLASER", n, *ranges, *pose, *pose, 1.0 + k, "host", 1.0 + k]))
+    path = tmp_path_factory.getbasetemp() / "generated_mapping.log"
+    path.write_text("\n".join(lines) + "\n")
+    config = gridnav.CarmenMappingConfig(resolution=data.draw(st.sampled_from([0.1, 0.25, 1.0])),
+                                         max_range=data.draw(st.floats(0.5, 40)), margin=0.5,
+                                         mode=data.draw(st.sampled_from(["per-scan", "per-beam"])))
+    gridnav.set_memory_limit(data.draw(st.sampled_from([None, 10**7])))
+    try:
+        result = gridnav.map_carmen_log(path, config)
+    except INPUT_ERRORS as exc:
+        assert str(path) in str(exc) or "map_scans" in str(exc), str(exc)
+        return
+    check_invariants(result.grid, result.poses[:, :2], config.max_range)

@@ -142,10 +142,42 @@ def test_trees_beyond_the_memory_limit_are_refused_before_the_run(iterations, li
     tried()
     grid = gridnav.OccupancyGrid(gridnav.GridGeometry(10, 10))
     gridnav.set_memory_limit(limit)
+    trees = 2 if planner == "rrt-connect" else 0 if planner == "any-angle" else 1
+    need = trees * (iterations + 1) * 176  # bytes a vertex at most (the core's kVertexBytes)
     try:
-        planner_obj = gridnav.RrtPlanner(grid, planner=planner, max_iterations=iterations, time_limit=0.05)
+        planner_obj = gridnav.RrtPlanner(grid, planner=planner, max_iterations=iterations, time_limit=math.inf)
     except ValueError as exc:
-        assert planner != "any-angle"
+        assert need > limit
         assert "RrtPlanner: a tree of max_iterations + 1" in str(exc) and "the limit is" in str(exc)
         return
-    assert planner_obj.max_iterations == iterations
+    assert need <= limit and planner_obj.max_iterations == iterations
+    # With a time limit the budget is no reason to refuse: the clock may end the run first.
+    assert gridnav.RrtPlanner(grid, planner=planner, max_iterations=iterations, time_limit=0.05).seed == 1
+
+
+@settings(max_examples=300)
+@given(grid=occupancy_grids(max_side=12),
+       a=st.one_of(st.tuples(st.floats(-5, 30), st.floats(-5, 30)), st.tuples(any_float, any_float), not_a_number),
+       b=st.one_of(st.tuples(st.floats(-5, 30), st.floats(-5, 30)), st.tuples(any_float, any_float)))
+def test_segment_checks_agree_with_the_independent_check(grid, a, b):
+    tried()
+    g = grid.geometry
+    try:
+        free = gridnav.segment_is_free(grid, a, b)
+    except INPUT_ERRORS as exc:
+        assert "segment_is_free" in str(exc), str(exc)
+        return
+    inside = all(math.isfinite(v) for v in (*a, *b)) and g.contains_point(*a) and g.contains_point(*b)
+    if not inside:
+        assert not free
+        return
+    independent = path_is_collision_free(np.array([a, b]), grid.cells, g.origin, g.resolution)
+    if free:
+        assert independent, "the exact check let a segment through an occupied cell"
+    try:
+        optimum = gridnav.any_angle_optimum(grid, a, b)
+    except INPUT_ERRORS as exc:
+        assert "any_angle_optimum" in str(exc) and not (grid.is_free_point(*a) and grid.is_free_point(*b))
+        return
+    if free:
+        assert optimum.length == pytest.approx(math.dist(a, b), rel=1e-12, abs=1e-12)

@@ -63,9 +63,11 @@ inline EndpointBeam endpoint_beam(const GridGeometry& g, const Vector2& origin, 
 }
 
 // True when every cell the walk can visit lies inside the grid: the beam's bounding box, widened by
-// a cell on each side (far more than the walk's rounding), is inside. False for an infinite length.
+// a cell on each side (far more than the walk's rounding on a precise grid), is inside. False for an
+// infinite length and on a grid that is not GridGeometry::precise().
 inline bool beam_stays_inside(const GridGeometry& g, const Vector2& origin, const Beam& b) {
-    if (!(b.length < std::numeric_limits<double>::infinity())) return false;
+    // On a grid its coordinates do not resolve, the walk's rounding is not bounded by a cell.
+    if (!g.precise() || !(b.length < std::numeric_limits<double>::infinity())) return false;
     const double r = g.resolution();
     const double ex = origin.x() + b.direction.x() * b.length;
     const double ey = origin.y() + b.direction.y() * b.length;
@@ -119,8 +121,8 @@ inline void walk_beam(const GridGeometry& g, const Vector2& origin, const Endpoi
     const Cell o = w.cell();
     const Cell e = eb.end_cell;
     const long long steps = std::abs(static_cast<long long>(e.ix) - o.ix) + std::abs(static_cast<long long>(e.iy) - o.iy);
-    if (std::min(o.ix, e.ix) >= 1 && std::max(o.ix, e.ix) <= g.width() - 2 && std::min(o.iy, e.iy) >= 1 &&
-        std::max(o.iy, e.iy) <= g.height() - 2) {
+    if (g.precise() && std::min(o.ix, e.ix) >= 1 && std::max(o.ix, e.ix) <= g.width() - 2 &&
+        std::min(o.iy, e.iy) >= 1 && std::max(o.iy, e.iy) <= g.height() - 2) {
         for (long long k = 0; k < steps; ++k) {
             on_free(w);
             w.step();

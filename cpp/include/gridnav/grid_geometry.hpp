@@ -28,6 +28,14 @@ public:
     // Throws std::invalid_argument for width or height < 1, resolution <= 0 or non-finite values.
     GridGeometry(int width, int height, double resolution, double origin_x, double origin_y);
 
+    // True when world coordinates resolve the cells with room to spare: a cell spans at least 2^-32
+    // of the largest world coordinate of the grid (20 bits of a double below a cell; a 5 cm grid
+    // 10^7 m from the origin still is). Far from the origin with fine cells (0.1 at 10^15, where
+    // doubles are 0.125 apart) the traversal's distances to cell boundaries are rounded by whole
+    // cells; the walks then test every step against the grid's bounds instead of a precomputed box.
+    bool precise() const { return precise_; }
+    static constexpr double kPreciseRelativeResolution = 1.0 / 4294967296.0;
+
     int width() const { return width_; }
     int height() const { return height_; }
     double resolution() const { return resolution_; }
@@ -71,6 +79,7 @@ private:
     double resolution_;
     double origin_x_;
     double origin_y_;
+    bool precise_;
 };
 
 // Numbers as error messages print them: the shortest text that reads back as the same double
