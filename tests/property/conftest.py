@@ -28,6 +28,14 @@ def pytest_terminal_summary(terminalreporter):
                                     f"({len(counting.TRIED)} properties)")
 
 
+def pytest_collection_modifyitems(items):
+    # Generated settings are often pointless on purpose (a step below the cell size): the warning is
+    # tested elsewhere, here it would turn every such input into a failure (filterwarnings = error).
+    for item in items:
+        if "tests/property/" in str(item.fspath).replace("\\", "/"):
+            item.add_marker(pytest.mark.filterwarnings("ignore::gridnav.PointlessSettingWarning"))
+
+
 @pytest.fixture(autouse=True)
 def _default_memory_limit():
     """Every test starts and ends with the default memory limit."""
