@@ -132,3 +132,19 @@ def test_the_cli_refuses_a_huge_world_in_one_line(tmp_path, capsys, command):
     assert len(err) == 1
     assert re.fullmatch(r"gridnav: error: (Log|Occupancy)\w*Grid: a 1000000 x 1000000 grid needs [0-9.]+ TB of memory; "
                         + LIMIT_TEXT, err[0]), err[0]
+
+
+@pytest.mark.parametrize("side, message", [
+    (100_000, r"image: .*m.pgm is too large for Pillow to read"),
+    (12_000, r"the 12000 x 12000 pixel image .*m.pgm needs 2.30 GB of memory; the limit is 1.00 GB"),
+])
+def test_a_map_image_beyond_the_limit_is_refused_from_its_header(tmp_path, side, message):
+    """A PGM header claiming a huge image (the file holds three bytes): refused before any pixel is
+    read, by the memory limit or, beyond what Pillow opens at all, by Pillow, both as ValueError."""
+    (tmp_path / "m.pgm").write_bytes(f"P5\n{side} {side}\n255\n".encode() + b"abc")
+    (tmp_path / "m.yaml").write_text("image: m.pgm\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\n"
+                                     "occupied_thresh: 0.65\nfree_thresh: 0.196\n")
+    gridnav.set_memory_limit("1GB")
+    with pytest.raises(ValueError, match=message) as info:
+        gridnav.read_ros_map(tmp_path / "m.yaml")
+    assert str(info.value).startswith(str(tmp_path / "m.yaml"))

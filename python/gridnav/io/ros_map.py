@@ -44,6 +44,7 @@ YAML's keys) for a malformed YAML or image, FileNotFoundError for a missing YAML
 from __future__ import annotations
 
 import os
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -107,17 +108,29 @@ def read_image(path: Path, source: str) -> tuple[np.ndarray, np.ndarray]:
     if not path.is_file():
         raise FileNotFoundError(f"{source}: image: {path} does not exist (expected a PGM or PNG file)")
     try:
-        with Image.open(path) as img:
+        # Pillow's guard against decompression bombs warns from 89 M pixels (a 600 m map at 5 cm is 144 M):
+        # the memory limit, checked from the header before the pixels are read, decides instead. Above
+        # 179 M pixels Pillow refuses to open the image at all (DecompressionBombError, below).
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
+            img = Image.open(path)
+        with img:
             kind = img.format
             if kind not in IMAGE_FORMATS:
                 raise ValueError(f"{source}: image: {path} is {kind or 'an unknown'} format, expected PGM or PNG")
             if img.mode not in _MODES:
                 raise ValueError(f"{source}: image: {path} has pixel mode {img.mode} (more than 8 bits per pixel?), "
                                  f"expected an 8-bit grey or colour image")
+            width, height = img.size
+            # The pixels (up to 4 bytes), their float64 value and the grid's float32 log-odds, per pixel.
+            _core.require_memory(float(width) * height * (4 + 8 + 4), f"the {width} x {height} pixel image {path}",
+                                 source)
             img.load()
             pixels = np.asarray(img.convert(_MODES[img.mode]))
     except (UnidentifiedImageError, SyntaxError) as exc:
         raise ValueError(f"{source}: image: {path} is not a readable PGM or PNG image ({exc})") from None
+    except Image.DecompressionBombError as exc:
+        raise ValueError(f"{source}: image: {path} is too large for Pillow to read ({exc})") from None
     except ValueError as exc:
         if str(exc).startswith(source):
             raise
