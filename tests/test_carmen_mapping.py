@@ -217,7 +217,7 @@ def test_gridnav_carmen_stops_at_a_bad_line(tmp_path, capsys):
     log = _log_with_bad_lines(tmp_path)
     assert main(["carmen", str(log), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert err == [err[0]] and err[0].startswith(f"gridnav: error: {log}: line 5: FLASER: expected 191 fields")
+    assert err == [err[0]] and err[0].startswith(f"gridnav carmen: error: {log}: line 5: FLASER: expected 191 fields")
     assert not (tmp_path / "out").exists()
 
 

@@ -58,7 +58,7 @@ def test_bad_extra_pose(tmp_path, capsys, pose, message):
     out = tmp_path / "out"
     assert main(["map", "--out", str(out), "--extra-pose", pose]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and err[0].startswith("gridnav: error:") and message in err[0]
+    assert len(err) == 1 and err[0].startswith("gridnav map: error:") and message in err[0]
     assert not out.exists()
 
 
@@ -91,4 +91,4 @@ def test_python_dash_m(tmp_path):
     r = subprocess.run([sys.executable, "-m", "gridnav", "map", "--out", str(tmp_path), "--extra-pose", "5000,1,1"],
                        capture_output=True, text=True)
     assert r.returncode == 2
-    assert r.stderr.strip().startswith("gridnav: error:")
+    assert r.stderr.strip().startswith("gridnav map: error:")

@@ -62,7 +62,7 @@ def test_each_mistake_is_one_line_naming_file_key_and_value(tmp_path, capsys, ol
     out = tmp_path / "out"
     assert main(["run", "--scenario", str(path), "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and err[0].startswith(f"gridnav: error: {path}: "), err
+    assert len(err) == 1 and err[0].startswith(f"gridnav run: error: {path}: "), err
     assert re.search(message, err[0]), err[0]
     assert not out.exists()
 
@@ -75,7 +75,7 @@ def test_a_misspelt_table_no_longer_skips_planning(tmp_path):
 
 def test_command_line_values_are_checked_by_the_same_schema(tmp_path, capsys):
     assert main(["plan", "--out", str(tmp_path / "o"), "--time-limit", "nan"]) == 2
-    assert "gridnav: error: command line: --time-limit must be > 0, got nan" in capsys.readouterr().err
+    assert "gridnav plan: error: command line: --time-limit must be > 0, got nan" in capsys.readouterr().err
     assert main(["map", "--out", str(tmp_path / "o"), "--snapshot-every", "-1"]) == 2
     assert "--snapshot-every must be >= 0, got -1" in capsys.readouterr().err
     assert main(["plan", "--out", str(tmp_path / "o"), "--planner", "prm"]) == 2

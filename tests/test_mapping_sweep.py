@@ -87,11 +87,11 @@ def test_a_bad_option_is_one_line_and_exit_2_before_any_work(tmp_path, capfd, ar
     out = tmp_path / "out"
     assert main(["sweep", str(LOGS[0]), "--out", str(out), *args]) == 2
     err = capfd.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("gridnav sweep: ") and message in err, err
+    assert err.count("\n") == 1 and err.startswith("gridnav sweep: error: ") and message in err, err
     assert not out.exists()
 
 
 def test_a_missing_log_is_one_line(tmp_path, capfd):
     assert main(["sweep", str(tmp_path / "none.log"), "--out", str(tmp_path / "out")]) == 2
     err = capfd.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("gridnav sweep: ") and "none.log: no such log file" in err
+    assert err.count("\n") == 1 and err.startswith("gridnav sweep: error: ") and "none.log: no such log file" in err

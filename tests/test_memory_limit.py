@@ -130,7 +130,7 @@ def test_the_cli_refuses_a_huge_world_in_one_line(tmp_path, capsys, command):
     assert main([command, "--scenario", str(scenario), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1
-    assert re.fullmatch(r"gridnav: error: (Log|Occupancy)\w*Grid: a 1000000 x 1000000 grid needs [0-9.]+ TB of memory; "
+    assert re.fullmatch(rf"gridnav {command}: error: (Log|Occupancy)\w*Grid: a 1000000 x 1000000 grid needs [0-9.]+ TB of memory; "
                         + LIMIT_TEXT, err[0]), err[0]
 
 

@@ -127,7 +127,7 @@ def test_a_bad_option_is_one_line_and_exit_2_before_any_work(tmp_path, capfd, ar
     code = main(["movingai", str(DATA / "arena.map"), str(DATA / "arena.map.scen"), "--out", str(out), *args])
     err = capfd.readouterr().err
     assert code == 2
-    assert err.count("\n") == 1 and err.startswith("gridnav movingai: ") and message in err
+    assert err.count("\n") == 1 and err.startswith("gridnav movingai: error: ") and message in err
     assert not out.exists()
 
 
@@ -141,7 +141,7 @@ def test_bad_files_are_one_line_and_exit_2(tmp_path, capfd):
             args = [*args, "--out", str(tmp_path / "out")]
         assert main(["movingai", *args]) == 2
         err = capfd.readouterr().err
-        assert err.count("\n") == 1 and err.startswith("gridnav movingai: ") and message in err, err
+        assert err.count("\n") == 1 and err.startswith("gridnav movingai: error: ") and message in err, err
     assert not (tmp_path / "out").exists()
     (tmp_path / "file").write_text("x")  # gridnav's main refuses it, as for every command
     assert main(["movingai", str(DATA / "arena.map"), str(DATA / "arena.map.scen"), "--out", str(tmp_path / "file")]) == 2

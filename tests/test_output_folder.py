@@ -67,7 +67,7 @@ def test_out_naming_a_file_fails_before_any_work(tmp_path, capsys):
     assert main(["run", "--out", str(target)]) == 2
     assert time.perf_counter() - started < 5.0  # refused up front, not after mapping and planning (~20 s)
     err = capsys.readouterr().err.strip().splitlines()
-    assert err == [f"gridnav: error: --out {target} is a file, not a folder"]
+    assert err == [f"gridnav run: error: --out {target} is a file, not a folder"]
     assert target.read_text() == "mine"
 
 
@@ -87,7 +87,7 @@ def test_an_uncreatable_folder_names_the_folder_not_a_temporary_file(tmp_path, c
     blocker.write_text("")
     assert main(["map", "--out", str(blocker / "out")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and err[0].startswith(f"gridnav: error: --out {blocker / 'out'}: cannot create a folder in "), err
+    assert len(err) == 1 and err[0].startswith(f"gridnav map: error: --out {blocker / 'out'}: cannot create a folder in "), err
     assert ".partial-" not in err[0] and ".tmp" not in err[0]
 
 

@@ -140,7 +140,7 @@ def test_bad_plan_arguments_exit_2(tmp_path, capsys, args, message):
     out = tmp_path / "out"
     assert main(["plan", "--out", str(out), *args]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    errors = [line for line in err if line.startswith("gridnav: error:")]
+    errors = [line for line in err if line.startswith("gridnav plan: error:")]
     assert len(errors) == 1 and errors[0] == err[-1]
     assert re.search(message, errors[0]), errors[0]
     assert not out.exists()

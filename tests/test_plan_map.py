@@ -126,7 +126,7 @@ def test_bad_map_plans_exit_2(tmp_path, capsys, args, message):
     out = tmp_path / "out"
     assert main(["plan", "--map", str(WILLOW), *args, "--out", str(out)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert err[-1].startswith("gridnav: error: ") and len([e for e in err if "error" in e]) == 1
+    assert err[-1].startswith("gridnav plan: error: ") and len([e for e in err if "error" in e]) == 1
     assert __import__("re").search(message, err[-1]), err[-1]
     assert not out.exists()
 

@@ -511,7 +511,7 @@ def test_gridnav_bag_errors_name_the_file_the_topic_and_what_was_expected(tmp_pa
     bag = _topics_bag(tmp_path / "b.bag", topics)
     assert main(["bag", str(bag), "--out", str(tmp_path / "out"), *args]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and err[0].startswith("gridnav: error: ") and message in err[0], err
+    assert len(err) == 1 and err[0].startswith("gridnav bag: error: ") and message in err[0], err
     assert not (tmp_path / "out").exists()
 
 

@@ -219,7 +219,7 @@ def test_a_broken_map_on_the_command_line_is_one_line_and_exit_2(tmp_path, capsy
     path = _write(tmp_path, GOOD.replace("free_thresh: 0.196", "free_thresh: 0.9"))
     assert main(["plan", "--map", str(path), "--start", "0.5,0.5", "--goal", "1.5,1.5", "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert err == [f"gridnav: error: {path}: free_thresh: must be below occupied_thresh 0.65, got 0.9"]
+    assert err == [f"gridnav plan: error: {path}: free_thresh: must be below occupied_thresh 0.65, got 0.9"]
 
 
 def test_write_ros_map_checks_its_arguments(tmp_path):

@@ -111,7 +111,7 @@ def test_a_sweep_killed_midway_restarts_where_it_stopped(tmp_path, capfd):
     capfd.readouterr()
     assert main(["movingai", str(MAP), str(SCEN), "--out", str(out), *slow[:-2], "3000", "--serial"]) == 2
     err = capfd.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("gridnav movingai: journal: ") and "other settings" in err
+    assert err.count("\n") == 1 and err.startswith("gridnav movingai: error: journal: ") and "other settings" in err
 
 
 def _fail_on_odd(n: int) -> int:

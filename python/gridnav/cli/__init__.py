@@ -2,7 +2,7 @@
 ``gridnav carmen``, ``gridnav bag``, ``gridnav report``, ``gridnav movingai``, ``gridnav sweep``.
 
 Exit codes: 0 done; 1 the planner found no path within its budget (the files are written all the
-same); 2 a bad argument, scenario or file (one line on stderr); 130 interrupted by Ctrl-C (SIGINT),
+same); 2 a bad argument, scenario or file (one line on stderr, ``gridnav COMMAND: error: ...``); 130 interrupted by Ctrl-C (SIGINT),
 143 terminated (SIGTERM), each with one line and no traceback.
 
 A command that writes a folder (``--out``) writes into a staging folder beside it and swaps it in
@@ -19,7 +19,6 @@ import warnings
 
 from gridnav.cli import (bag_command, carmen_command, map_command, movingai_command, plan_command, report_command,
                          run_command, sweep_command)
-from gridnav.cli.command_error import CommandError
 from gridnav.cli.common import OneLineParser, say
 from gridnav.io.output_folder import OutputFolder
 
@@ -95,11 +94,8 @@ def _run(args, argv: list[str] | None, signals: StopSignals) -> int:
             signals.check()  # a stop whose exception was lost: the folder is not committed
         say(f"{args.command}: files in {folder.path}/")
         return code
-    except CommandError as exc:  # a command's own message, which names the command
-        print(f"gridnav {args.command}: {exc}", file=sys.stderr)
-        return 2
     except (ValueError, OSError) as exc:
-        print(f"gridnav: error: {exc}", file=sys.stderr)
+        print(f"gridnav {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         return _stopped("interrupted (Ctrl-C)", folder, 130)

@@ -24,7 +24,7 @@ class OneLineParser(argparse.ArgumentParser):
     """argparse, with a usage error as one line on stderr and exit code 2."""
 
     def error(self, message: str) -> typing.NoReturn:
-        self.exit(2, f"gridnav: error: {self.prog}: {message}\n")
+        self.exit(2, f"{self.prog}: error: {message}\n")
 
 
 def option_name(loc: Sequence[int | str]) -> str:

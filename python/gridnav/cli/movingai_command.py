@@ -17,7 +17,6 @@ import sys
 from datetime import datetime, timezone
 from pathlib import Path
 
-from gridnav.cli.command_error import CommandError
 from gridnav.cli.common import add_schema_options, option_name, say
 from gridnav.cli.sweep_options import (add_out_option, add_where_options, check_where, journal_folder,
                                        retried_text, where_text)
@@ -120,10 +119,7 @@ def write_picture(result: MovingAISweepResult, out: Path) -> Path | None:
 
 
 def run(args: argparse.Namespace) -> int:
-    try:
-        sweep = check_arguments(args)
-    except (ValueError, OSError) as exc:
-        raise CommandError(str(exc)) from None
+    sweep = check_arguments(args)
     started = datetime.now(timezone.utc)
     count = "all" if sweep.queries is None else str(sweep.queries)
     where = where_text(args)
@@ -134,8 +130,6 @@ def run(args: argparse.Namespace) -> int:
     try:
         result = run_movingai_sweep(args.map, args.scenario, sweep, journal_folder(args), serial=args.serial,
                                     scheduler=args.scheduler, workers=args.workers, progress=progress)
-    except (ValueError, OSError) as exc:
-        raise CommandError(str(exc)) from None
     finally:
         progress.close()
     o = result.outcome

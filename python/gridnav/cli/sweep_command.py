@@ -13,7 +13,6 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from gridnav.cli.command_error import CommandError
 from gridnav.cli.common import add_schema_options, option_name, say
 from gridnav.cli.sweep_options import (add_out_option, add_where_options, check_where, journal_folder, retried_text,
                                        where_text)
@@ -82,18 +81,13 @@ def check_arguments(args: argparse.Namespace):
 
 
 def run(args: argparse.Namespace) -> int:
-    try:
-        sweep, tasks = check_arguments(args)
-    except (ValueError, OSError) as exc:
-        raise CommandError(str(exc)) from None
+    sweep, tasks = check_arguments(args)
     say(f"{COMMAND}: {len(args.logs)} logs x {len(sweep.resolutions)} resolutions x {len(sweep.modes)} modes = "
         f"{len(tasks)} maps, {where_text(args)}; journal {journal_folder(args)}/")
     progress = SweepProgress(COMMAND)
     try:
         outcome = run_sweep(tasks, journal_folder(args), serial=args.serial, scheduler=args.scheduler,
                             workers=args.workers, progress=progress)
-    except (ValueError, OSError) as exc:
-        raise CommandError(str(exc)) from None
     finally:
         progress.close()
     records = [(t.key, outcome.results[t.key]) for t in tasks if t.key in outcome.results]
