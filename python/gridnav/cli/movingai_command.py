@@ -18,11 +18,10 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 from gridnav.cli.common import add_schema_options, option_name, say
-from gridnav.cli.sweep_options import (add_out_option, add_where_options, check_where, journal_folder,
+from gridnav.cli.sweep_options import (add_out_option, add_where_options, check_where, comma_choices, journal_folder,
                                        retried_text, where_text)
 from gridnav.cli.sweep_progress import SweepProgress
 from gridnav.config import PLANNER_TITLES, PLANNERS, PlannerSettings
-from gridnav.config.errors import suggestion
 from gridnav.config.movingai_sweep import DEFAULT_PLANNERS, SWEEP_SETTINGS, MovingAISweep
 from gridnav.config.planner_settings import validated
 from gridnav.io.mapping_files import save_figure
@@ -68,20 +67,11 @@ def _queries(text: str) -> int | None:
         raise ValueError(f"--queries: expected a count or 'all', got {text!r}") from None
 
 
-def _planners(text: str) -> tuple[str, ...]:
-    names = tuple(n.strip() for n in text.split(","))
-    for name in names:
-        if name not in PLANNERS:
-            raise ValueError(f"--planners: unknown planner {name!r}{suggestion(name, PLANNERS)} "
-                             f"(the planners are {', '.join(PLANNERS)})")
-    return names
-
-
 def sweep_from(args: argparse.Namespace) -> MovingAISweep:
     """The sweep the command line asks for; ValueError naming the option otherwise."""
     settings = {n: getattr(args, n) for n in SWEEP_SETTINGS if getattr(args, n) is not None}
     validated(PlannerSettings, settings, "command line", option_name)
-    data = {"queries": _queries(args.queries), "planners": _planners(args.planners), "settings": settings}
+    data = {"queries": _queries(args.queries), "planners": comma_choices(args.planners, "--planners", PLANNERS, "planner"), "settings": settings}
     data.update({k: v for k, v in (("seeds", args.seeds), ("first_seed", args.first_seed)) if v is not None})
     return validated(MovingAISweep, data, "command line", option_name)
 

@@ -14,11 +14,10 @@ import argparse
 from pathlib import Path
 
 from gridnav.cli.common import add_schema_options, option_name, say
-from gridnav.cli.sweep_options import (add_out_option, add_where_options, check_where, journal_folder, retried_text,
-                                       where_text)
+from gridnav.cli.sweep_options import (add_out_option, add_where_options, check_where, comma_choices, journal_folder,
+                                       retried_text, where_text)
 from gridnav.cli.sweep_progress import SweepProgress
 from gridnav.config import INSERT_MODES, CarmenMappingConfig
-from gridnav.config.errors import suggestion
 from gridnav.config.mapping_sweep import SWEEP_MAPPING_SETTINGS, MappingSweep
 from gridnav.config.planner_settings import validated
 from gridnav.io.mapping_sweep_files import write_mapping_sweep
@@ -54,20 +53,11 @@ def _numbers(text: str) -> tuple[float, ...]:
         raise ValueError(f"--resolutions: expected numbers separated by commas, got {text!r}") from None
 
 
-def _modes(text: str) -> tuple[str, ...]:
-    modes = tuple(m.strip() for m in text.split(","))
-    for mode in modes:
-        if mode not in INSERT_MODES:
-            raise ValueError(f"--modes: unknown mode {mode!r}{suggestion(mode, INSERT_MODES)} "
-                             f"(the modes are {', '.join(INSERT_MODES)})")
-    return modes
-
-
 def check_arguments(args: argparse.Namespace):
     """The sweep and its tasks, everything checked: the options, the logs, the journal."""
     settings = {n: getattr(args, n) for n in SWEEP_MAPPING_SETTINGS if getattr(args, n) is not None}
     validated(CarmenMappingConfig, settings, "command line", option_name)
-    sweep = validated(MappingSweep, {"resolutions": _numbers(args.resolutions), "modes": _modes(args.modes),
+    sweep = validated(MappingSweep, {"resolutions": _numbers(args.resolutions), "modes": comma_choices(args.modes, "--modes", INSERT_MODES, "mode"),
                                      "settings": settings}, "command line", option_name)
     check_where(args)
     for log in args.logs:

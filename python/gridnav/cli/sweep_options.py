@@ -6,7 +6,10 @@ from __future__ import annotations
 
 import argparse
 import os
+from collections.abc import Sequence
 from pathlib import Path
+
+from gridnav.config.errors import suggestion
 
 
 class OutFolder(argparse.Action):
@@ -53,3 +56,13 @@ def journal_folder(args: argparse.Namespace) -> Path:
 
 def retried_text(retried: dict[str, int]) -> str:
     return ", ".join(f"{k} ({n}x)" for k, n in retried.items()) or "none"
+
+
+def comma_choices(text: str, option: str, choices: Sequence[str], kind: str) -> tuple[str, ...]:
+    """'a,b' -> ('a', 'b'), each one of ``choices``; ValueError naming ``option`` and the nearest name."""
+    names = tuple(n.strip() for n in text.split(","))
+    for name in names:
+        if name not in choices:
+            raise ValueError(f"{option}: unknown {kind} {name!r}{suggestion(name, choices)} "
+                             f"(the {kind}s are {', '.join(choices)})")
+    return names
