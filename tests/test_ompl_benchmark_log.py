@@ -122,7 +122,11 @@ def test_the_fields_both_logs_have_have_the_same_types(ompl_log, gridnav_log):
     assert {n: ours_types[n] for n in shared} == {n: theirs_types[n] for n in shared}
     for p in ours.planners + theirs.planners:  # OMPL's order of the fields: sorted by name
         assert [n for n, _ in p.run_properties] == sorted(n for n, _ in p.run_properties)
-    assert ours.enums == theirs.enums == [STATUS_ENUM]
+    # OMPL 1.6 (Debian 13) lists one status more than 1.5 (Debian 12), after the ones gridnav writes:
+    # the enum a log carries is the one its reader uses, so gridnav's must be a prefix of OMPL's.
+    assert ours.enums == [STATUS_ENUM] and [name for name, _ in theirs.enums] == ["status"]
+    theirs_values = theirs.enums[0][1]
+    assert len(theirs_values) >= len(STATUS_ENUM[1]) and theirs_values[:len(STATUS_ENUM[1])] == STATUS_ENUM[1]
     ompl_progress = [p.progress_properties for p in theirs.planners if p.progress_properties]
     ours_progress = [p.progress_properties for p in ours.planners if p.progress_properties]
     assert ompl_progress and ours_progress and set(map(tuple, ours_progress)) == set(map(tuple, ompl_progress))

@@ -38,7 +38,9 @@ from pathlib import Path
 from gridnav.io.atomic import atomic_write
 
 TYPES = ("BOOLEAN", "INTEGER", "REAL", "STRING", "ENUM")
-# OMPL's enum of a run's status (ompl::base::PlannerStatus), in its order: a status is an index.
+# OMPL's enum of a run's status (ompl::base::PlannerStatus), in its order: a status is an index. This is
+# OMPL 1.5's list; OMPL 1.6 appends one more status. A log carries its own enum, which its reader
+# uses, and the indices gridnav writes (timeout, exact solution) are the same in both.
 STATUS_ENUM = ("status", ("Unknown status", "Invalid start", "Invalid goal", "Unrecognized goal type", "Timeout",
                           "Approximate solution", "Exact solution", "Crash", "Unknown status"))
 STATUS_TIMEOUT = 4
