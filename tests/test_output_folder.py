@@ -38,6 +38,11 @@ snapshot_every = 1
 """
 
 
+def _default_stop_signals() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
 def _files(folder: Path) -> list[str]:
     return sorted(p.name for p in folder.iterdir())
 
@@ -138,8 +143,11 @@ def test_a_signal_mid_run_exits_cleanly_and_keeps_the_previous_results(tmp_path,
     with OutputFolder(out, "map") as previous:
         (previous.staging / "map.npz").write_bytes(b"the previous run")
     before = {p.name: p.read_bytes() for p in out.iterdir()}
+    # The run as started from a terminal: a process started ignoring a signal (a background job of a
+    # script, as CI may run the tests) keeps ignoring it, by design.
     proc = subprocess.Popen([sys.executable, "-m", "gridnav", "run", "--out", str(out)],
-                            stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True)
+                            stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True,
+                            preexec_fn=_default_stop_signals)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline:  # wait until the run is writing its figures
         staging = _staging_folders(tmp_path)
@@ -177,7 +185,29 @@ def test_a_stop_whose_exception_was_lost_still_keeps_the_previous_results(tmp_pa
     with OutputFolder(out, "map") as previous:
         (previous.staging / "map.npz").write_bytes(b"the previous run")
     monkeypatch.setattr(map_command, "run", run_that_loses_the_exception)
-    assert main(["map", "--out", str(out)]) == code
+    before = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:  # as from a terminal, whatever the test runner's process was started with
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+        assert main(["map", "--out", str(out)]) == code
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # handlers restored
+        assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL
+    finally:
+        for s, handler in before.items():
+            signal.signal(s, handler)
     assert (out / "map.npz").read_bytes() == b"the previous run"
     assert _staging_folders(tmp_path) == []
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # handlers restored
+
+
+def test_a_signal_the_process_was_started_ignoring_stays_ignored(tmp_path, monkeypatch):
+    import gridnav.cli.map_command as map_command
+
+    seen = []
+    monkeypatch.setattr(map_command, "run", lambda args: seen.append(signal.getsignal(signal.SIGINT)) or 0)
+    before = signal.getsignal(signal.SIGINT)
+    try:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # as nohup or a script's background job starts it
+        assert main(["map", "--out", str(tmp_path / "out")]) == 0
+        assert seen == [signal.SIG_IGN] and signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+    finally:
+        signal.signal(signal.SIGINT, before)

@@ -35,7 +35,8 @@ class StopSignals:
     """SIGINT and SIGTERM raise KeyboardInterrupt and Terminated, and are remembered: Python drops an
     exception raised inside a finalizer (a ``__del__`` that runs at that moment), so the exception
     alone could be lost and the run go on to commit. ``check()`` before committing raises it again.
-    Handlers are installed from the main thread only (Python allows no other)."""
+    Handlers are installed from the main thread only (Python allows no other), and not for a signal
+    the process was started ignoring (a background job of a script, nohup): that choice is kept."""
 
     def __init__(self) -> None:
         self.received: int | None = None
@@ -44,7 +45,8 @@ class StopSignals:
     def __enter__(self) -> "StopSignals":
         if threading.current_thread() is threading.main_thread():
             for signum in (signal.SIGINT, signal.SIGTERM):
-                self._previous[signum] = signal.signal(signum, self._stop)
+                if signal.getsignal(signum) is not signal.SIG_IGN:
+                    self._previous[signum] = signal.signal(signum, self._stop)
         return self
 
     def __exit__(self, *exc) -> None:
