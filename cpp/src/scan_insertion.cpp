@@ -133,10 +133,16 @@ struct PolarBeams {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The side of the marks window of a scan reaching max_range from anywhere in a grid side `side`
-// cells long, as insert_per_scan sizes it (rows a power of two long when `pow2`).
-double window_side(double max_range, double resolution, int side, bool pow2) {
-    const double reach = std::ceil(max_range / resolution) + 1.0;
+// How many cells a scan reaching max_range can update on either side of its origin's cell, +inf
+// for an unbounded range. On a grid its coordinates do not resolve, the walk's rounding is not
+// bounded by a cell: the reach is then unbounded too (the whole grid).
+double reach_in_cells(const GridGeometry& g, double max_range) {
+    return g.precise() ? std::ceil(max_range / g.resolution()) + 1.0 : kInfinity;
+}
+
+// The side of the marks window, at its largest, of a scan reaching `reach` cells in a grid side
+// `side` cells long, as insert_per_scan sizes it (rows a power of two long when `pow2`).
+double window_side(double reach, int side, bool pow2) {
     double cells = std::min(2.0 * reach + 1.0, static_cast<double>(side));
     if (pow2) cells = std::exp2(std::ceil(std::log2(cells)));
     return cells;
@@ -214,9 +220,9 @@ InsertStats ScanInserter::insert_per_scan(LogOddsGrid& grid, const Vector2& orig
     // power of two long, so that a window index is a shift and an or.
     const double res = g.resolution();
     const int largest_side = std::max(g.width(), g.height());
-    // On a grid its coordinates do not resolve, the walk's rounding is not bounded by a cell: the
-    // window is then the whole grid, and so is the box below.
-    const double reach_cells = g.precise() ? std::ceil(max_range / res) + 1.0 : kInfinity;  // +inf: unbounded
+    // Unbounded (a grid its coordinates do not resolve, see reach_in_cells): the window is the whole
+    // grid, and so is the box below.
+    const double reach_cells = reach_in_cells(g, max_range);
     const int reach = reach_cells < largest_side ? static_cast<int>(reach_cells) : largest_side;
     const Cell oc = g.world_to_cell(origin.x(), origin.y());
     // In 64 bits: a cell index plus a reach as long as a side can exceed int on a grid over 2^30 wide.
@@ -339,9 +345,9 @@ void ScanInserter::require_scratch(const GridGeometry& g, double max_range, long
     if (mode_ != InsertMode::PerScan) return;
     // The marks window at its largest (a scan in the middle of the grid) and the list of distinct
     // cells, which insert_per_scan keeps only while it is under a third of the window.
-    const double reach = g.precise() ? max_range : kInfinity;  // as insert_per_scan sizes it
-    const double rows = window_side(reach, g.resolution(), g.height(), false);
-    const double cols = window_side(reach, g.resolution(), g.width(), true);
+    const double reach = reach_in_cells(g, max_range);
+    const double rows = window_side(reach, g.height(), false);
+    const double cols = window_side(reach, g.width(), true);
     const double marks = rows * cols * sizeof(ScanScratch::Mark);
     const double found = (rows * cols / kSweepCellsPerVisit + 1.0) * sizeof(std::size_t);
     const double beam_bytes = static_cast<double>(beams) * std::max(sizeof(Beam), sizeof(EndpointBeam));
