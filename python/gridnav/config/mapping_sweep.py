@@ -9,7 +9,7 @@ from pydantic import Field, field_validator
 
 from gridnav.config.carmen import CarmenMappingConfig
 from gridnav.config.choices import InsertModeName
-from gridnav.config.planner_settings import StrictModel
+from gridnav.config.planner_settings import StrictModel, shared_settings
 
 # CarmenMappingConfig's fields a sweep lets the user set for every run; resolution and mode are its axes.
 SWEEP_MAPPING_SETTINGS = ("max_range", "no_return", "margin", "batch_size", "skip_bad_lines")
@@ -40,12 +40,7 @@ class MappingSweep(StrictModel):
     @field_validator("settings")
     @classmethod
     def _known_settings(cls, settings: dict[str, Any]) -> dict[str, Any]:
-        unknown = sorted(set(settings) - set(SWEEP_MAPPING_SETTINGS))
-        if unknown:
-            raise ValueError(f"{unknown[0]!r} is not a setting of a mapping sweep "
-                             f"(those are {', '.join(SWEEP_MAPPING_SETTINGS)})")
-        CarmenMappingConfig.model_validate(settings)
-        return settings
+        return shared_settings(settings, SWEEP_MAPPING_SETTINGS, CarmenMappingConfig, "a mapping sweep")
 
     def config(self, resolution: float, mode: str) -> CarmenMappingConfig:
         return CarmenMappingConfig.model_validate({**self.settings, "resolution": resolution, "mode": mode})

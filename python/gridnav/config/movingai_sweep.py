@@ -10,7 +10,7 @@ from typing import Any
 from pydantic import Field, field_validator
 
 from gridnav.config.choices import PlannerName
-from gridnav.config.planner_settings import PlannerSettings, StrictModel
+from gridnav.config.planner_settings import PlannerSettings, StrictModel, shared_settings
 
 # The planner settings a sweep lets the user set; planner and seed are the sweep's own axes.
 SWEEP_SETTINGS = ("nearest", "step", "goal_bias", "goal_radius", "max_iterations", "time_limit", "gamma")
@@ -38,11 +38,7 @@ class MovingAISweep(StrictModel):
     @field_validator("settings")
     @classmethod
     def _known_settings(cls, settings: dict[str, Any]) -> dict[str, Any]:
-        unknown = sorted(set(settings) - set(SWEEP_SETTINGS))
-        if unknown:
-            raise ValueError(f"{unknown[0]!r} is not a setting of a sweep (those are {', '.join(SWEEP_SETTINGS)})")
-        PlannerSettings.model_validate(settings)  # a bad value fails here, before any run
-        return settings
+        return shared_settings(settings, SWEEP_SETTINGS, PlannerSettings, "a sweep")
 
     def planner_settings(self, planner: str, seed: int, scaled: dict[str, float]) -> PlannerSettings:
         """The settings of one run: ``scaled`` (the map's distance defaults) under the sweep's settings."""

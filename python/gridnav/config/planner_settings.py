@@ -35,6 +35,17 @@ def validated(model: type[BaseModel], data: Any, source: str, name=None):
 Seconds = Annotated[float, Field(gt=0, allow_inf_nan=True)]
 
 
+def shared_settings(settings: dict[str, Any], allowed: tuple[str, ...], model: type[BaseModel],
+                    what: str) -> dict[str, Any]:
+    """A sweep's settings shared by every run: only ``allowed`` fields of ``model``, each value
+    checked by ``model`` now, before any run (pydantic's ValueError / ValidationError)."""
+    unknown = sorted(set(settings) - set(allowed))
+    if unknown:
+        raise ValueError(f"{unknown[0]!r} is not a setting of {what} (those are {', '.join(allowed)})")
+    model.model_validate(settings)
+    return settings
+
+
 class PlannerSettings(StrictModel):
     """How a planner runs; distances in world units (cells on the canonical map)."""
 
