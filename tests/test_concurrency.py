@@ -189,8 +189,9 @@ def test_planning_in_threads_gives_the_serial_paths_and_trees(world):
     def plan(planner, seed):
         r = gridnav.RrtPlanner(world, planner=planner, seed=seed, max_iterations=1500,
                                time_limit=math.inf).plan(START, GOAL)
-        return [r.status, r.iterations] + [getattr(r, a).tobytes() for a in
-                                           ("path", "nodes", "parents", "costs", "goal_nodes", "goal_parents")]
+        trees = [t for t in (r.tree, r.goal_tree) if t is not None]
+        return [r.status, r.iterations, r.path.tobytes()] + [getattr(t, a).tobytes() for t in trees
+                                                             for a in ("nodes", "parents", "costs")]
 
     serial = [plan(*q) for q in queries]
     parallel = in_threads([lambda q=q: plan(*q) for q in queries])

@@ -139,9 +139,11 @@ def test_the_schema_names_are_the_cores():
     assert INSERT_MODES == tuple(_core.INSERT_MODES)
 
 
-def test_the_configuration_layer_does_not_import_the_core():
+def test_the_configuration_layer_reads_only_the_planner_registry_of_the_core():
     folder = Path(gridnav.config.__file__).parent
     for source in folder.glob("*.py"):
+        if source.name == "planners.py":  # the registry and the defaults, from _core
+            continue
         for node in ast.walk(ast.parse(source.read_text())):
             names = []
             if isinstance(node, ast.Import):
@@ -150,3 +152,4 @@ def test_the_configuration_layer_does_not_import_the_core():
                 names = [node.module or ""] + [f"{node.module}.{a.name}" for a in node.names]
             for name in names:
                 assert not (name.startswith("gridnav") and not name.startswith("gridnav.config")), (source, name)
+    assert "from gridnav import _core" in (folder / "planners.py").read_text()

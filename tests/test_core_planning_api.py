@@ -224,31 +224,31 @@ def test_the_canonical_names_come_from_the_core():
 def test_every_option_is_required(world, option):
     kwargs = {k: v for k, v in OPTIONS.items() if k != option}
     with pytest.raises(TypeError):
-        _core.RrtPlanner(world, **kwargs)
+        _core.Planner(world, **kwargs)
 
 
 def test_options_are_keyword_only(world):
     with pytest.raises(TypeError):
-        _core.RrtPlanner(world, *OPTIONS.values())
+        _core.Planner(world, *OPTIONS.values())
 
 
 def test_every_canonical_name_is_accepted_and_reported(world):
     for planner in _core.PLANNERS:
         for nearest in _core.NEAREST_NEIGHBORS:
-            p = _core.RrtPlanner(world, **{**OPTIONS, "planner": planner, "nearest": nearest})
+            p = _core.Planner(world, **{**OPTIONS, "planner": planner, "nearest": nearest})
             assert (p.planner, p.nearest) == (planner, nearest)
 
 
 def test_none_means_the_planners_own_choice(world):
-    assert not _core.RrtPlanner(world, **OPTIONS).keep_running
-    star = _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-star"})
+    assert not _core.Planner(world, **OPTIONS).keep_running
+    star = _core.Planner(world, **{**OPTIONS, "planner": "rrt-star"})
     assert star.keep_running
-    assert _core.RrtPlanner(world, **{**OPTIONS, "planner": "informed-rrt-star"}).keep_running
+    assert _core.Planner(world, **{**OPTIONS, "planner": "informed-rrt-star"}).keep_running
     for planner in ("rrt-connect", "any-angle"):
-        assert not _core.RrtPlanner(world, **{**OPTIONS, "planner": planner}).keep_running
+        assert not _core.Planner(world, **{**OPTIONS, "planner": planner}).keep_running
     assert star.gamma == pytest.approx(_core.default_rrt_star_gamma(star.free_area))
-    assert _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-star", "gamma": 500.0}).gamma == 500.0
-    assert _core.RrtPlanner(world, **{**OPTIONS, "keep_running": True}).keep_running
+    assert _core.Planner(world, **{**OPTIONS, "planner": "rrt-star", "gamma": 500.0}).gamma == 500.0
+    assert _core.Planner(world, **{**OPTIONS, "keep_running": True}).keep_running
 
 
 @pytest.mark.parametrize(
@@ -272,22 +272,22 @@ def test_none_means_the_planners_own_choice(world):
 )
 def test_bad_option_values_raise_value_error_naming_the_option(world, option, value, message):
     with pytest.raises(ValueError, match="^" + re.escape(message)):
-        _core.RrtPlanner(world, **{**OPTIONS, option: value})
+        _core.Planner(world, **{**OPTIONS, option: value})
 
 
 def test_the_planner_plans_and_the_same_seed_gives_the_same_path(world):
-    a = _core.RrtPlanner(world, **OPTIONS).plan(START, GOAL)
-    b = _core.RrtPlanner(world, **OPTIONS).plan(START, GOAL)
+    a = _core.Planner(world, **OPTIONS).plan(START, GOAL)
+    b = _core.Planner(world, **OPTIONS).plan(START, GOAL)
     assert a.status == "solved"
     np.testing.assert_array_equal(a.path, b.path)
     np.testing.assert_array_equal(a.path[[0, -1]], [START, GOAL])
     assert_path_free(world, a.path)
     with pytest.raises(ValueError, match=re.escape("RrtPlanner.plan: start (300, 300) lies on an occupied cell")):
-        _core.RrtPlanner(world, **OPTIONS).plan((300, 300), GOAL)
+        _core.Planner(world, **OPTIONS).plan((300, 300), GOAL)
 
 
 def test_rrt_planner_can_be_subclassed_from_python(world):
-    class TunedPlanner(_core.RrtPlanner):
+    class TunedPlanner(_core.Planner):
         """A planner with the project's options filled in, as the Python package may define one."""
 
         def __init__(self, grid, **overrides):
@@ -298,25 +298,25 @@ def test_rrt_planner_can_be_subclassed_from_python(world):
             return self.plan(START, GOAL)
 
     p = TunedPlanner(world, seed=5, planner="rrt-star", max_iterations=500)
-    assert isinstance(p, _core.RrtPlanner)
+    assert isinstance(p, _core.Planner)
     assert (p.seed, p.planner, p.max_iterations, p.label) == (5, "rrt-star", 500, "seed 5")
     r = p.plan_canonical()
     assert r.iterations == 500
-    same = _core.RrtPlanner(world, **{**OPTIONS, "seed": 5, "planner": "rrt-star", "max_iterations": 500})
-    np.testing.assert_array_equal(r.nodes, same.plan(START, GOAL).nodes)
+    same = _core.Planner(world, **{**OPTIONS, "seed": 5, "planner": "rrt-star", "max_iterations": 500})
+    np.testing.assert_array_equal(r.tree.nodes, same.plan(START, GOAL).tree.nodes)
 
 
 def test_the_result_reports_the_goal_tree_the_shortcut_and_the_set_up(world):
-    p = _core.RrtPlanner(world, **{**OPTIONS, "planner": "rrt-connect", "shortcut": True})
+    p = _core.Planner(world, **{**OPTIONS, "planner": "rrt-connect", "shortcut": True})
     assert p.shortcut and p.setup_s > 0
     r = p.plan(START, GOAL)
-    assert r.goal_nodes.dtype == np.float64 and r.goal_nodes.shape == (len(r.goal_parents), 2)
-    assert r.goal_parents.dtype == np.int64 and r.goal_costs.dtype == np.float64
-    assert r.path_before_shortcut.dtype == np.float64 and r.path_before_shortcut.shape[1] == 2
-    assert r.path_length <= r.length_before_shortcut and r.shortcut_time_s > 0 and r.setup_s == p.setup_s
+    assert r.goal_tree.nodes.dtype == np.float64 and r.goal_tree.nodes.shape == (len(r.goal_tree.parents), 2)
+    assert r.goal_tree.parents.dtype == np.int64 and r.goal_tree.costs.dtype == np.float64
+    assert r.shortcut.path_before.dtype == np.float64 and r.shortcut.path_before.shape[1] == 2
+    assert r.path_length <= r.shortcut.length_before and r.shortcut.time_s > 0 and r.setup_s == p.setup_s
     for name in ("goal_nodes", "goal_parents", "goal_costs", "path_before_shortcut", "length_before_shortcut",
                  "shortcut_time_s", "setup_s"):
         with pytest.raises(AttributeError):
             setattr(r, name, 0)
-    exact = _core.RrtPlanner(world, **{**OPTIONS, "planner": "any-angle"}).plan(START, GOAL)
-    assert exact.stop_reason == "search_complete" and exact.tree_size == 0
+    exact = _core.Planner(world, **{**OPTIONS, "planner": "any-angle"}).plan(START, GOAL)
+    assert exact.stop_reason == "search_complete" and exact.tree is None and exact.convergence is None

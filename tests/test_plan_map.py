@@ -160,7 +160,7 @@ def test_the_picture_of_a_metric_map_is_its_probabilities_with_y_up():
     loaded = gridnav.load_map(WILLOW)
     run = loaded.plan(START, GOAL, robot_radius=0.2)
     r = run.result
-    fig = plan_figure(run.occupied, run.geometry, r.nodes, r.parents, r.path, START, GOAL, 0.6, "t",
+    fig = plan_figure(run.occupied, run.geometry, r.tree.nodes, r.tree.parents, r.path, START, GOAL, 0.6, "t",
                       inflated=run.inflated, log_odds=run.log_odds, y_up=True, unit="m")
     assert isinstance(fig, Figure)
     ax = fig.axes[0]

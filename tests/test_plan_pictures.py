@@ -52,13 +52,13 @@ def test_rrt_connect_draws_two_trees_in_two_colours(runs):
     r = run.result
     ax = run_figure(run).axes[0]
     start_tree, goal_tree = trees(ax)
-    assert len(start_tree.get_segments()) == len(r.nodes) - 1 and len(goal_tree.get_segments()) == len(r.goal_nodes) - 1
-    np.testing.assert_array_equal(np.asarray(goal_tree.get_segments())[:, 0], r.goal_nodes[r.goal_parents[1:]])
+    assert len(start_tree.get_segments()) == len(r.tree.nodes) - 1 and len(goal_tree.get_segments()) == len(r.goal_tree.nodes) - 1
+    np.testing.assert_array_equal(np.asarray(goal_tree.get_segments())[:, 0], r.goal_tree.nodes[r.goal_tree.parents[1:]])
     assert to_rgba(start_tree.get_edgecolor()[0]) != to_rgba(goal_tree.get_edgecolor()[0])
     texts = legend_texts(ax)
-    assert f"start tree ({len(r.nodes)} vertices)" in texts and f"goal tree ({len(r.goal_nodes)} vertices)" in texts
+    assert f"start tree ({len(r.tree.nodes)} vertices)" in texts and f"goal tree ({len(r.goal_tree.nodes)} vertices)" in texts
     # Where the trees met: a vertex of the path in both trees, marked.
-    joined = tree_junctions(r.path, r.nodes, r.goal_nodes)
+    joined = tree_junctions(r.path, r.tree.nodes, r.goal_tree.nodes)
     assert len(joined) == 1
     np.testing.assert_array_equal(np.column_stack(line(ax, "where the trees met").get_data()), joined)
     assert not goal_circles(ax)  # the goal tree is rooted at the goal: no goal radius
@@ -69,7 +69,7 @@ def test_one_tree_and_the_goal_radius_for_the_planners_that_use_it(runs, planner
     run = runs[planner]
     ax = run_figure(run).axes[0]
     (tree,) = trees(ax)
-    assert len(tree.get_segments()) == run.result.tree_size - 1
+    assert len(tree.get_segments()) == run.result.tree.size - 1
     (circle,) = goal_circles(ax)
     assert circle.get_radius() == run.spec.goal_radius and tuple(circle.center) == run.spec.goal
     assert circle.zorder > tree.zorder  # drawn over the tree
@@ -78,7 +78,7 @@ def test_one_tree_and_the_goal_radius_for_the_planners_that_use_it(runs, planner
 
 def test_a_dense_tree_is_faint_and_thin_under_a_bold_path(canonical, runs):
     run = planned(canonical, "rrt-star", max_iterations=30_000)
-    assert run.result.tree_size > 25_000
+    assert run.result.tree.size > 25_000
     ax = run_figure(run).axes[0]
     (tree,) = trees(ax)
     path = line(ax, "path")
@@ -86,7 +86,7 @@ def test_a_dense_tree_is_faint_and_thin_under_a_bold_path(canonical, runs):
     assert path.get_linewidth() >= 2.5 and path.get_alpha() in (None, 1.0) and path.zorder > tree.zorder
     np.testing.assert_array_equal(np.column_stack(path.get_data()), run.result.path)
     # Its legend entry shows the tree's colour in full.
-    handle = ax.get_legend().legend_handles[legend_texts(ax).index(f"tree ({run.result.tree_size} vertices)")]
+    handle = ax.get_legend().legend_handles[legend_texts(ax).index(f"tree ({run.result.tree.size} vertices)")]
     assert handle.get_alpha() == 1.0
     # A sparse tree keeps the plain style; the style only fades as the tree grows.
     sparse = run_figure(runs["rrt"]).axes[0]
@@ -114,11 +114,11 @@ def test_the_shortcut_draws_the_path_before_dashed_and_after_bold(canonical, pla
     r = run.result
     ax = run_figure(run).axes[0]
     before, after = line(ax, "before the shortcut"), line(ax, "after the shortcut")
-    np.testing.assert_array_equal(np.column_stack(before.get_data()), r.path_before_shortcut)
+    np.testing.assert_array_equal(np.column_stack(before.get_data()), r.shortcut.path_before)
     np.testing.assert_array_equal(np.column_stack(after.get_data()), r.path)
     assert before.get_linestyle() == "--" and after.get_linestyle() == "-"
     assert after.get_linewidth() > before.get_linewidth() and after.zorder > before.zorder
-    assert f"({r.length_before_shortcut:.2f} long)" in before.get_label()
+    assert f"({r.shortcut.length_before:.2f} long)" in before.get_label()
     assert "after the shortcut" in ax.get_title()
 
 
@@ -136,9 +136,9 @@ def test_the_convergence_plot_of_informed_rrt_star(runs):
     from gridnav.viz.plan_figures import convergence_figure
 
     r = runs["informed-rrt-star"].result
-    fig = convergence_figure(r.improvements, r.iterations, r.elapsed_s, 617.49, "Informed RRT*: best path length")
+    fig = convergence_figure(r.convergence, r.iterations, r.elapsed_s, 617.49, "Informed RRT*: best path length")
     by_iteration, by_time = fig.axes
     best = by_iteration.get_lines()[0]
-    np.testing.assert_array_equal(np.asarray(best.get_ydata())[:-1], r.improvements[:, 2])
+    np.testing.assert_array_equal(np.asarray(best.get_ydata())[:-1], r.convergence[:, 2])
     assert by_time.get_xscale() == "log" and any("optimum 617.49" in t.get_text()
                                                    for t in by_iteration.get_legend().get_texts())

@@ -58,10 +58,16 @@ def test_every_planner_is_reproducible_and_its_paths_are_free(world, planner):
         a = gridnav.plan(world, START, GOAL, planner=planner, seed=seed, max_iterations=2000, **FAST)
         b = gridnav.plan(world, START, GOAL, planner=planner, seed=seed, max_iterations=2000, **FAST)
         check_path(a, world.cells)
-        for name in ("path", "nodes", "parents", "costs", "goal_nodes", "goal_parents", "goal_costs"):
-            np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+        np.testing.assert_array_equal(a.path, b.path)
+        for tree in ("tree", "goal_tree"):
+            ta, tb = getattr(a, tree), getattr(b, tree)
+            assert (ta is None) == (tb is None)
+            for name in ("nodes", "parents", "costs"):
+                if ta is not None:
+                    np.testing.assert_array_equal(getattr(ta, name), getattr(tb, name))
         assert a.iterations == b.iterations and a.path_length == b.path_length
-        np.testing.assert_array_equal(a.improvements[:, [0, 2]], b.improvements[:, [0, 2]])
+        if a.convergence is not None:
+            np.testing.assert_array_equal(a.convergence[:, [0, 2]], b.convergence[:, [0, 2]])
 
 
 @pytest.mark.parametrize("kind", ["box", "diamond"])
@@ -70,7 +76,9 @@ def test_an_enclosed_goal_gives_no_path_within_the_budget(world, planner, kind):
     grid = enclosed(world, kind)
     r = gridnav.plan(grid, START, GOAL, planner=planner, seed=1, max_iterations=1500, shortcut=True, **FAST)
     assert r.status == "no_path" and not r.solved
-    assert r.path.shape == (0, 2) and math.isnan(r.path_length) and r.improvements.shape == (0, 3)
+    assert r.path.shape == (0, 2) and math.isnan(r.path_length)
+    assert r.convergence is None if planner == "any-angle" else r.convergence.shape == (0, 3)
+    assert r.shortcut is None  # nothing to shortcut
     if planner == "any-angle":
         assert r.stop_reason == "search_complete" and r.iterations == 0
     else:
@@ -91,9 +99,9 @@ def test_rrt_connect_grows_a_start_tree_and_a_goal_tree(world):
         r = gridnav.plan(world, START, GOAL, planner="rrt-connect", seed=seed, **FAST)
         check_path(r, world.cells)
         assert r.stop_reason == "first_solution" and r.iterations == r.first_solution_iteration
-        assert math.isnan(r.gamma)
-        for nodes, parents, costs, root in ((r.nodes, r.parents, r.costs, START),
-                                            (r.goal_nodes, r.goal_parents, r.goal_costs, GOAL)):
+        assert r.gamma is None
+        for nodes, parents, costs, root in ((r.tree.nodes, r.tree.parents, r.tree.costs, START),
+                                            (r.goal_tree.nodes, r.goal_tree.parents, r.goal_tree.costs, GOAL)):
             n = len(nodes)
             assert nodes.shape == (n, 2) and parents.shape == (n,) and costs.shape == (n,)
             assert tuple(nodes[0]) == root and parents[0] == -1 and np.all(parents[1:] >= 0)
@@ -102,15 +110,16 @@ def test_rrt_connect_grows_a_start_tree_and_a_goal_tree(world):
             np.testing.assert_allclose(costs[1:], costs[parents[1:]] + edge, rtol=1e-12)
             assert np.all(edge <= 25.0 * (1 + 1e-12))
             assert not segments_enter_boxes(nodes[parents[1:]], nodes[1:], boxes).any()
-        assert r.tree_size == len(r.nodes)
+        assert r.tree.size == len(r.tree.nodes)
         # The path: the start tree to the junction, then the goal tree to the goal.
-        assert len(r.path) <= len(r.nodes) + len(r.goal_nodes) - 1
+        assert len(r.path) <= len(r.tree.nodes) + len(r.goal_tree.nodes) - 1
 
 
 def test_the_other_planners_have_no_goal_tree(world):
     for planner in ("rrt", "rrt-star", "informed-rrt-star", "any-angle"):
         r = gridnav.plan(world, START, GOAL, planner=planner, seed=1, max_iterations=500, **FAST)
-        assert r.goal_nodes.shape == (0, 2) and r.goal_parents.shape == (0,) and r.goal_costs.shape == (0,)
+        assert r.goal_tree is None
+        assert (r.tree is None) == (planner == "any-angle")
 
 
 def test_rrt_connect_is_faster_to_a_first_solution_than_rrt_in_iterations(world):
@@ -126,11 +135,11 @@ def test_informed_rrt_star_starts_as_rrt_star_then_converges_faster(world):
     informed = gridnav.plan(world, START, GOAL, planner="informed-rrt-star", **kw)
     check_path(informed, world.cells)
     assert informed.first_solution_iteration == star.first_solution_iteration
-    assert informed.improvements[0, 2] == star.improvements[0, 2]
-    assert np.all(np.diff(informed.improvements[:, 2]) < 0)
+    assert informed.convergence[0, 2] == star.convergence[0, 2]
+    assert np.all(np.diff(informed.convergence[:, 2]) < 0)
     assert informed.stop_reason == "iteration_budget" and informed.iterations == 15_000
     assert informed.path_length < 1.01 * OPTIMUM
-    assert informed.tree_size < star.tree_size  # pruned
+    assert informed.tree.size < star.tree.size  # pruned
     assert gridnav.RrtPlanner(world, planner="informed-rrt-star").keep_running
 
 
@@ -141,12 +150,12 @@ def test_the_shortcut_never_lengthens_and_never_clips(world, planner):
         plain = gridnav.plan(world, START, GOAL, **kw)
         cut = gridnav.plan(world, START, GOAL, shortcut=True, **kw)
         check_path(cut, world.cells)
-        np.testing.assert_array_equal(cut.path_before_shortcut, plain.path)
-        assert cut.length_before_shortcut == plain.path_length
+        np.testing.assert_array_equal(cut.shortcut.path_before, plain.path)
+        assert cut.shortcut.length_before == plain.path_length
         assert cut.path_length <= plain.path_length
-        assert cut.shortcut_time_s > 0 and plain.shortcut_time_s == 0
-        np.testing.assert_array_equal(plain.path_before_shortcut, plain.path)
-        np.testing.assert_array_equal(cut.nodes, plain.nodes)  # the planner's own result is unchanged
+        assert cut.shortcut.time_s > 0 and plain.shortcut is None
+        if plain.tree is not None:  # the planner's own result is unchanged
+            np.testing.assert_array_equal(cut.tree.nodes, plain.tree.nodes)
         again = gridnav.plan(world, START, GOAL, shortcut=True, **kw)
         np.testing.assert_array_equal(again.path, cut.path)
         if planner != "any-angle":
@@ -161,8 +170,8 @@ def test_any_angle_is_the_exact_shortest_path(world):
     assert r.path_length == pytest.approx(length, rel=1e-15)
     np.testing.assert_array_equal(r.path, vertices)
     assert OPTIMUM <= r.path_length <= OPTIMUM + 1e-5
-    assert r.tree_size == 0 and r.nodes.shape == (0, 2) and r.iterations == 0
-    assert r.first_solution_iteration == 0 and r.improvements.shape == (1, 3)
+    assert r.tree is None and r.goal_tree is None and r.convergence is None and r.iterations == 0
+    assert r.first_solution_iteration == 0 and r.time_to_first_solution_s <= r.elapsed_s
     check_path(r, world.cells)
     # With a robot radius it plans on the inflated grid, like every planner.
     wide = gridnav.plan(world, START, GOAL, planner="any-angle", robot_radius=6.0)
@@ -175,9 +184,9 @@ def test_rrt_and_rrt_star_keep_their_canonical_results(world):
     # As the planner grew them before RRT-Connect and the others joined it (`gridnav run`'s RRT among them).
     rrt = gridnav.plan(world, START, GOAL, seed=1, **FAST)
     assert rrt.path_length == pytest.approx(936.6628306490289, rel=1e-13)
-    assert (rrt.tree_size, rrt.iterations, len(rrt.path)) == (306, 340, 39)
+    assert (rrt.tree.size, rrt.iterations, len(rrt.path)) == (306, 340, 39)
     star = gridnav.plan(world, START, GOAL, planner="rrt-star", seed=7, max_iterations=2000, **FAST)
-    assert star.path_length == pytest.approx(744.55608532839335, rel=1e-13) and star.tree_size == 1906
+    assert star.path_length == pytest.approx(744.55608532839335, rel=1e-13) and star.tree.size == 1906
 
 
 def test_the_set_up_is_reported_and_one_planner_answers_many_queries(world):
@@ -212,4 +221,4 @@ def test_a_scenario_plans_with_every_planner_and_the_shortcut(canonical):
         spec = canonical.with_planning(planner=planner, max_iterations=2000, shortcut=True).planning
         run = gridnav.run_planning(canonical, spec)
         check_path(run.result, run.occupied)
-        assert run.result.path_length <= run.result.length_before_shortcut
+        assert run.result.path_length <= run.result.shortcut.length_before

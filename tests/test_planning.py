@@ -40,10 +40,10 @@ def check_path(result, cells, start=START, goal=GOAL, step=25.0, goal_radius=10.
 
 
 def check_tree(result):
-    nodes, parents = result.nodes, result.parents
+    nodes, parents = result.tree.nodes, result.tree.parents
     n = len(nodes)
     assert nodes.shape == (n, 2) and nodes.dtype == np.float64
-    assert parents.shape == (n,) and parents.dtype == np.int64 and result.tree_size == n
+    assert parents.shape == (n,) and parents.dtype == np.int64 and result.tree.size == n
     assert tuple(nodes[0]) == START and parents[0] == -1
     assert np.all((parents[1:] >= 0) & (parents[1:] < n))
     # Every vertex reaches the root: pointer doubling, log2(n) vectorised steps, no cycles possible.
@@ -53,7 +53,7 @@ def check_tree(result):
     assert np.all(up == 0)
     # Costs are the tree distances from the start.
     edge = np.hypot(*(nodes[1:] - nodes[parents[1:]]).T)
-    np.testing.assert_allclose(result.costs[1:], result.costs[parents[1:]] + edge, rtol=1e-12)
+    np.testing.assert_allclose(result.tree.costs[1:], result.tree.costs[parents[1:]] + edge, rtol=1e-12)
 
 
 def test_the_optimum_is_617_49():
@@ -72,7 +72,7 @@ def test_rrt_paths_are_collision_free(world, seed):
     check_tree(r)
     assert r.stop_reason == "first_solution" and r.iterations == r.first_solution_iteration
     # Every edge of the tree is collision-free too, by the independent check.
-    edges_a, edges_b = r.nodes[r.parents[1:]], r.nodes[1:]
+    edges_a, edges_b = r.tree.nodes[r.tree.parents[1:]], r.tree.nodes[1:]
     assert not segments_enter_boxes(edges_a, edges_b, occupied_boxes(world.cells, ORIGIN, 1.0)).any()
 
 
@@ -81,12 +81,13 @@ def test_same_seed_same_result_different_seed_different_tree(world):
         a = gridnav.plan(world, START, GOAL, planner=planner, seed=11, max_iterations=3000, **FAST)
         b = gridnav.plan(world, START, GOAL, planner=planner, seed=11, max_iterations=3000, **FAST)
         c = gridnav.plan(world, START, GOAL, planner=planner, seed=12, max_iterations=3000, **FAST)
-        for name in ("nodes", "parents", "costs", "path"):
-            np.testing.assert_array_equal(getattr(a, name), getattr(b, name))
+        np.testing.assert_array_equal(a.path, b.path)
+        for name in ("nodes", "parents", "costs"):
+            np.testing.assert_array_equal(getattr(a.tree, name), getattr(b.tree, name))
         # Improvements: the same iterations and lengths (the times are the clock's).
-        np.testing.assert_array_equal(a.improvements[:, [0, 2]], b.improvements[:, [0, 2]])
+        np.testing.assert_array_equal(a.convergence[:, [0, 2]], b.convergence[:, [0, 2]])
         assert a.path_length == b.path_length and a.iterations == b.iterations
-        assert a.tree_size != c.tree_size or not np.array_equal(a.nodes, c.nodes)
+        assert a.tree.size != c.tree.size or not np.array_equal(a.tree.nodes, c.tree.nodes)
         check_path(c, world.cells)
 
 
@@ -94,8 +95,8 @@ def test_gnat_equals_the_linear_oracle(world):
     kw = dict(planner="rrt-star", seed=5, max_iterations=2000, **FAST)
     gnat = gridnav.plan(world, START, GOAL, nearest="gnat", **kw)
     linear = gridnav.plan(world, START, GOAL, nearest="linear", **kw)
-    np.testing.assert_array_equal(gnat.nodes, linear.nodes)
-    np.testing.assert_array_equal(gnat.parents, linear.parents)
+    np.testing.assert_array_equal(gnat.tree.nodes, linear.tree.nodes)
+    np.testing.assert_array_equal(gnat.tree.parents, linear.tree.parents)
     approx = gridnav.plan(world, START, GOAL, nearest="sqrt-approx", **kw)
     check_path(approx, world.cells)
 
@@ -111,7 +112,7 @@ def test_rrt_star_converges_to_the_optimum(world, rrt_star_runs):
         check_path(r, world.cells)
         check_tree(r)
         assert r.stop_reason == "iteration_budget" and r.iterations == 30_000
-        imp = r.improvements
+        imp = r.convergence
         assert imp.shape[1] == 3 and len(imp) >= 10
         assert np.all(np.diff(imp[:, 2]) < 0)  # the best length only ever falls
         assert np.all(np.diff(imp[:, 0]) > 0) and np.all(np.diff(imp[:, 1]) >= 0)
@@ -124,7 +125,7 @@ def test_rrt_star_converges_to_the_optimum(world, rrt_star_runs):
 def test_rrt_star_beats_rrt_from_the_same_samples(world, rrt_star_runs):
     rrt = gridnav.plan(world, START, GOAL, planner="rrt", seed=1, **FAST)
     assert rrt_star_runs[0].path_length < rrt.path_length
-    assert math.isnan(rrt.gamma)
+    assert rrt.gamma is None  # RRT has no neighbourhood radius
 
 
 def test_rrt_keep_running_only_shortens(world):
@@ -132,7 +133,7 @@ def test_rrt_keep_running_only_shortens(world):
     more = gridnav.plan(world, START, GOAL, seed=3, keep_running=True, max_iterations=4000, **FAST)
     check_path(more, world.cells)
     assert more.iterations == 4000 and more.path_length <= first.path_length
-    assert more.improvements[0, 2] == first.path_length
+    assert more.convergence[0, 2] == first.path_length
 
 
 def test_enclosed_goal_gives_no_path(world):
@@ -143,7 +144,7 @@ def test_enclosed_goal_gives_no_path(world):
         r = gridnav.plan(enclosed, START, GOAL, planner=planner, seed=1, max_iterations=1500, **FAST)
         assert r.status == "no_path" and not r.solved and r.stop_reason == "iteration_budget"
         assert r.iterations == 1500 and r.path.shape == (0, 2) and math.isnan(r.path_length)
-        assert math.isnan(r.time_to_first_solution_s) and r.improvements.shape == (0, 3)
+        assert math.isnan(r.time_to_first_solution_s) and r.convergence.shape == (0, 3)
         check_tree(r)
     # The clock also ends a run: an iteration budget that could never be used up.
     r = gridnav.plan(enclosed, START, GOAL, seed=1, max_iterations=10**15, time_limit=0.05)
@@ -236,7 +237,7 @@ def test_planner_object_and_its_grid(world):
     assert p.near_radius(1) == 0.0 and p.near_radius(1000) == 25.0
     assert p.near_radius(10**6) == pytest.approx(p.gamma * math.sqrt(math.log(1e6) / 1e6), rel=1e-13)
     r1, r2 = p.plan(START, GOAL), p.plan(START, GOAL)
-    np.testing.assert_array_equal(r1.nodes, r2.nodes)
+    np.testing.assert_array_equal(r1.tree.nodes, r2.tree.nodes)
     assert not gridnav.RrtPlanner(world).keep_running
 
 

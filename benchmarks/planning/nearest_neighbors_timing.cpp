@@ -13,7 +13,7 @@
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
 
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 #include "gridnav/types.hpp"
 
 namespace gridnav::plan_bench {
@@ -71,7 +71,7 @@ double canonical_near_radius(long long n) {
     world.add_rectangle(250, 250, 500, 500);
     PlannerOptions o;
     o.planner = PlannerType::RrtStar;
-    return RrtPlanner(world, o).near_radius(static_cast<std::size_t>(n));
+    return Planner(world, o).near_radius(static_cast<std::size_t>(n));
 }
 
 }  // namespace

@@ -19,7 +19,7 @@
 #include <ompl/geometric/planners/rrt/SORRTstar.h>
 
 #include "gridnav/ompl_exact_checks.hpp"
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 #include "gridnav/segment_check.hpp"
 
 namespace gridnav::plan_bench {
@@ -154,7 +154,7 @@ PlannerRun PlannerRunner::run_gridnav(const PlannerConfig& config, std::uint64_t
     o.time_limit_s = anytime ? limits.anytime_budget_s : limits.first_solution_limit_s;
     o.keep_running = anytime;
     o.seed = seed;
-    const RrtPlanner rrt(problem_.grid, o);
+    const Planner rrt(problem_.grid, o);
 
     const Clock::time_point t0 = Clock::now();
     const PlannerResult r = rrt.plan(problem_.start, problem_.goal);
@@ -164,7 +164,7 @@ PlannerRun PlannerRunner::run_gridnav(const PlannerConfig& config, std::uint64_t
     run.setting = o.step;
     run.solved = r.status == PlannerStatus::Solved;
     run.iterations = r.iterations;
-    run.vertices = r.nodes.rows() + r.goal_nodes.rows();
+    run.vertices = r.tree->nodes.rows() + r.goal_tree->nodes.rows();
     if (!run.solved) return run;
     run.final_length = r.path_length;
     run.path_valid = path_is_valid(problem_.grid, r.path);

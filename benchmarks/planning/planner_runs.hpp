@@ -1,6 +1,6 @@
 #pragma once
 // One planner run on one benchmark problem, timed the same way for gridnav's planners and OMPL's:
-// the planner and the problem are set up first (gridnav's RrtPlanner constructor; OMPL's planner
+// the planner and the problem are set up first (gridnav's Planner constructor; OMPL's planner
 // construction, problem definition and setup()), then only plan() or solve() is timed, on the wall
 // clock, in this process.
 #include <cstdint>
@@ -72,7 +72,7 @@ struct PlannerRun {
     long long iterations = 0;  // samples drawn (gridnav) or termination checks, one per iteration (OMPL)
     long long vertices = 0;    // in the tree (both trees for RRTConnect)
     double elapsed_s = 0.0;    // the timed call
-    double setup_s = 0.0;      // the untimed set-up before it (RrtPlanner's construction; OMPL's setup())
+    double setup_s = 0.0;      // the untimed set-up before it (Planner's construction; OMPL's setup())
     // The setting the planner ran at: its steer distance (for OMPL at its default, the range its
     // setup() chose) or its samples per batch.
     double setting = std::numeric_limits<double>::quiet_NaN();

@@ -21,11 +21,11 @@ std::vector<ScalingPoint> time_planner_scaling(const std::vector<long long>& ite
                 o.time_limit_s = std::numeric_limits<double>::infinity();
                 o.keep_running = true;
                 o.seed = static_cast<std::uint64_t>(seed);
-                const RrtPlanner planner(p.grid, o);
+                const Planner planner(p.grid, o);
                 const auto t0 = std::chrono::steady_clock::now();
                 const PlannerResult r = planner.plan(p.start, p.goal);
                 const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                out.push_back(ScalingPoint{type, n, static_cast<std::uint64_t>(seed), elapsed, r.nodes.rows()});
+                out.push_back(ScalingPoint{type, n, static_cast<std::uint64_t>(seed), elapsed, r.tree->nodes.rows()});
             }
         }
     }

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 
 namespace gridnav::plan_bench {
 

@@ -1,6 +1,7 @@
-// Bindings of the planners (RRT, RRT*, RRT-Connect, Informed RRT*, the any-angle optimum as a planner), the
-// optimum itself, the edge check and the distance transform. The planner's options have no defaults here and no checks of their own: the Python
-// package owns the defaults, the core's validate() the checks.
+// Bindings of the planner registry, the planners (RRT, RRT*, RRT-Connect, Informed RRT*, the any-angle
+// optimum as a planner), the optimum itself, the edge check and the distance transform. The planner's
+// options have no defaults here and no checks of their own: the defaults are PlannerOptions' (exported
+// by planner_defaults() for the Python package's schema), the checks the core's validate().
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -15,7 +16,9 @@
 #include "bindings.hpp"
 #include "gridnav/any_angle_optimum.hpp"
 #include "gridnav/distance_transform.hpp"
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
+#include "gridnav/planner_registry.hpp"
+#include "gridnav/rrt_star.hpp"
 #include "gridnav/segment_check.hpp"
 
 namespace gridnav::bindings {
@@ -29,17 +32,16 @@ constexpr const char* kOptionsDoc =
     "(exact brute force) (NEAREST_NEIGHBORS). step: maximum edge length (world units, > 0).\n"
     "goal_bias: probability in [0, 1] that a sample is the goal point.\n"
     "goal_radius: a vertex this close to the goal (world units, >= 0) connects to it; the path ends exactly\n"
-    "at the goal point. max_iterations (>= 1), time_limit (seconds, > 0, inf allowed): the budgets; the\n"
-    "first one reached ends the run. keep_running: keep sampling after the first solution to shorten it;\n"
+    "at the goal point. max_iterations (>= 1, or None: no iteration budget, then time_limit must be\n"
+    "finite), time_limit (seconds, > 0, inf allowed): the budgets; the first one reached ends the run.\n"
+    "keep_running: keep sampling after the first solution to shorten it;\n"
     "None: True for 'rrt-star' and 'informed-rrt-star', False for the others. gamma: RRT* radius constant\n"
     "(> 0); None: 1.1 x Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu (Informed RRT*:\n"
     "from the informed set's area once it prunes). robot_radius: obstacles are inflated by it first (world\n"
     "units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the same seed gives the same tree\n"
     "and path bit for bit when the iteration budget ends the run. shortcut: shorten the path afterwards by\n"
-    "straight segments the exact check accepts (path_before_shortcut keeps the planner's own).\n"
-    "'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);\n"
-    "'any-angle' is the exact optimum: it uses robot_radius, shortcut and (for the shortcut) seed, and no\n"
-    "budget.\n"
+    "straight segments the exact check accepts (result.shortcut keeps the planner's own path).\n"
+    "Which planner reads which option: planner_registry()'s 'options'.\n"
     "With robot_radius 0 the planner reads the grid passed in (it keeps it alive): do not change that grid\n"
     "while the planner is in use.\n"
     "Raises ValueError naming the option for a bad value, TypeError for a missing option.";
@@ -75,15 +77,19 @@ PlannerOptions make_options(const std::string& planner, const std::string& neare
     o.goal_bias = goal_bias;
     o.goal_radius = goal_radius;
     // The type and the 64-bit range here (pybind11's own conversion names neither); >= 1 in validate().
-    try {
-        o.max_iterations = integer_in(max_iterations, std::numeric_limits<long long>::min(),
-                                      std::numeric_limits<long long>::max(), "", "RrtPlanner", "max_iterations");
-    } catch (const py::value_error&) {
-        throw py::value_error("RrtPlanner: max_iterations must be >= 1 and at most 2^63 - 1, got " +
-                              std::string(py::str(max_iterations)));
+    if (max_iterations.is_none()) {
+        o.max_iterations.reset();
+    } else {
+        try {
+            o.max_iterations = integer_in(max_iterations, std::numeric_limits<long long>::min(),
+                                          std::numeric_limits<long long>::max(), "", "RrtPlanner", "max_iterations");
+        } catch (const py::value_error&) {
+            throw py::value_error("RrtPlanner: max_iterations must be >= 1 and at most 2^63 - 1, got " +
+                                  std::string(py::str(max_iterations)));
+        }
     }
     o.time_limit_s = time_limit;
-    o.keep_running = keep_running.value_or(default_keep_running(o.planner));
+    o.keep_running = keep_running.value_or(planner_info(o.planner).anytime);
     o.gamma = gamma;
     o.robot_radius = robot_radius;
     o.seed = parse_seed(seed);
@@ -93,7 +99,7 @@ PlannerOptions make_options(const std::string& planner, const std::string& neare
 }
 
 // Invalid starts and goals are statuses in C++; to Python they are bad arguments.
-PlannerResult checked_plan(const RrtPlanner& planner, py::handle start, py::handle goal, const char* fn) {
+PlannerResult checked_plan(const Planner& planner, py::handle start, py::handle goal, const char* fn) {
     const Vector2 s = point2(start, fn, "start");
     const Vector2 g = point2(goal, fn, "goal");
     PlannerResult r;
@@ -132,20 +138,44 @@ py::array_t<typename Matrix::Scalar> matrix_array(const Matrix& m) {
     return out;
 }
 
-// The three read-only arrays of one of the result's trees: vertices, parents, costs; names and docs in
-// that order.
-void def_tree(py::class_<PlannerResult>& cls, const std::array<const char*, 3>& names, Points2 PlannerResult::*nodes,
-              std::vector<long long> PlannerResult::*parents, std::vector<double> PlannerResult::*costs,
-              const std::array<const char*, 3>& docs) {
-    cls.def_property_readonly(names[0], [nodes](const PlannerResult& r) { return points_array(r.*nodes); }, docs[0]);
-    cls.def_property_readonly(names[1], [parents](const PlannerResult& r) { return vector_array(r.*parents); }, docs[1]);
-    cls.def_property_readonly(names[2], [costs](const PlannerResult& r) { return vector_array(r.*costs); }, docs[2]);
+py::tuple registry_tuple() {
+    py::list out;
+    for (const PlannerInfo& p : planner_registry()) {
+        py::dict d;
+        d["name"] = p.name;
+        d["aliases"] = names_tuple(p.aliases);
+        d["title"] = p.title;
+        d["kind"] = planner_kind_name(p.kind);
+        d["anytime"] = p.anytime;
+        d["options"] = names_tuple(p.options);
+        d["summary"] = p.summary;
+        out.append(d);
+    }
+    return py::tuple(out);
+}
+
+py::dict defaults_dict() {
+    const PlannerOptions o;
+    py::dict d;
+    d["planner"] = planner_type_name(o.planner);
+    d["nearest"] = nearest_neighbors_name(o.nearest);
+    d["step"] = o.step;
+    d["goal_bias"] = o.goal_bias;
+    d["goal_radius"] = o.goal_radius;
+    d["max_iterations"] = o.max_iterations;
+    d["time_limit"] = o.time_limit_s;
+    d["keep_running"] = py::none();  // the planner's own choice
+    d["gamma"] = o.gamma;
+    d["robot_radius"] = o.robot_radius;
+    d["seed"] = o.seed;
+    d["shortcut"] = o.shortcut;
+    return d;
 }
 
 // A read-only property of the planner's options, as the planner resolved them.
 template <class T>
-void def_option(py::class_<RrtPlanner>& cls, const char* name, T PlannerOptions::*field, const char* doc) {
-    cls.def_property_readonly(name, [field](const RrtPlanner& p) { return p.options().*field; }, doc);
+void def_option(py::class_<Planner>& cls, const char* name, T PlannerOptions::*field, const char* doc) {
+    cls.def_property_readonly(name, [field](const Planner& p) { return p.options().*field; }, doc);
 }
 
 }  // namespace
@@ -155,118 +185,131 @@ void bind_planning(py::module_& m) {
     m.attr("PLANNERS") = names_tuple(planner_type_names());
     m.attr("NEAREST_NEIGHBORS") = names_tuple(nearest_neighbors_names());
 
-    py::class_<PlannerResult> result(m, "PlannerResult",
-                                     "What one planning call found. Arrays are fresh copies on every access.");
-    def_tree(result, {"nodes", "parents", "costs"}, &PlannerResult::nodes, &PlannerResult::parents,
-             &PlannerResult::costs,
-             {"float64 (N, 2): the vertices of the tree grown from the start (RRT-Connect's start tree); row 0\n"
-              "is the start; (0, 2) for 'any-angle'.",
-              "int64 (N,): each vertex's parent index in nodes, -1 for the root.",
-              "float64 (N,): length of the tree path from the start to each vertex."});
-    def_tree(result, {"goal_nodes", "goal_parents", "goal_costs"}, &PlannerResult::goal_nodes,
-             &PlannerResult::goal_parents, &PlannerResult::goal_costs,
-             {"float64 (M, 2): the vertices of RRT-Connect's tree grown from the goal; row 0 is the goal;\n"
-              "(0, 2) for the other planners.",
-              "int64 (M,): each vertex's parent index in goal_nodes, -1 for the root.",
-              "float64 (M,): length of the tree path from each vertex to the goal."});
-    result.def_property_readonly("status", [](const PlannerResult& r) { return status_name(r.status); },
-                               "'solved' or 'no_path' (the budget ran out first).")
+    m.def("planner_registry", &registry_tuple,
+          "The planners, in order: one dict each with name, aliases, title, kind ('single-tree', 'two-trees' or\n"
+          "'exact-search'), anytime (improves its path while it runs: keep_running's default), options (the\n"
+          "options it reads) and summary (one line). The one table the Python package derives its planner\n"
+          "choices, traits and help from.");
+    m.def("planner_defaults", &defaults_dict,
+          "The default of every planner option (PlannerOptions' initial values), as the keyword arguments of\n"
+          "Planner take them; keep_running None: the planner's own choice (its 'anytime').");
+
+    py::class_<TreeArrays>(m, "SearchTree", "A search tree as arrays (fresh copies on every access); row 0 is the root.")
+        .def_property_readonly("nodes", [](const TreeArrays& t) { return matrix_array(t.nodes); },
+                               "float64 (N, D): the vertices' states (D = 2 for a point: x, y).")
+        .def_property_readonly("parents", [](const TreeArrays& t) { return vector_array(t.parents); },
+                               "int64 (N,): each vertex's parent index, -1 for the root.")
+        .def_property_readonly("costs", [](const TreeArrays& t) { return vector_array(t.costs); },
+                               "float64 (N,): the length of the tree path between the root and each vertex.")
+        .def_property_readonly("size", [](const TreeArrays& t) { return t.nodes.rows(); }, "N, the number of vertices.")
+        .def("__len__", [](const TreeArrays& t) { return t.nodes.rows(); })
+        .def("__repr__", [](const TreeArrays& t) { return "SearchTree(size=" + std::to_string(t.nodes.rows()) + ")"; });
+
+    py::class_<ShortcutReport>(m, "ShortcutReport", "The path as the planner found it, before the shortcut replaced it.")
+        .def_property_readonly("path_before", [](const ShortcutReport& s) { return points_array(s.path_before); },
+                               "float64 (K, 2): the planner's own path.")
+        .def_readonly("length_before", &ShortcutReport::length_before, "Its length.")
+        .def_readonly("time_s", &ShortcutReport::time_s, "Seconds the shortcut took; included in elapsed_s.");
+
+    py::class_<PlannerResult>(m, "PlannerResult",
+                              "What one planning call found: a core every planner fills, and the parts that apply\n"
+                              "to its planner only (None elsewhere). Arrays are fresh copies on every access.")
+        .def_property_readonly("status", [](const PlannerResult& r) { return status_name(r.status); },
+                               "'solved' or 'no_path' (the budget ran out first, or an exact search proved none).")
         .def_property_readonly("solved", [](const PlannerResult& r) { return r.status == PlannerStatus::Solved; },
                                "True when status is 'solved'.")
         .def_property_readonly("stop_reason", [](const PlannerResult& r) { return stop_reason_name(r.stop_reason); },
-                               "'first_solution', 'iteration_budget', 'time_limit', or 'search_complete' (any-angle).")
+                               "'first_solution', 'iteration_budget', 'time_limit', or 'search_complete' (an exact search).")
         .def_property_readonly("path", [](const PlannerResult& r) { return points_array(r.path); },
                                "float64 (K, 2): the path from the start point to exactly the goal point;\n"
                                "(0, 2) unless solved.")
-        .def_property_readonly("path_length", [](const PlannerResult& r) { return r.path_length; },
-                               "Sum of the path's segment lengths (world units); nan unless solved.")
-        .def_property_readonly("tree_size", [](const PlannerResult& r) { return r.nodes.rows(); },
-                               "N: the number of the start tree's vertices (rows of nodes).")
-        .def_property_readonly("path_before_shortcut",
-                               [](const PlannerResult& r) { return points_array(r.path_before_shortcut); },
-                               "float64 (K, 2): the path as the planner found it; equal to path when shortcut\n"
-                               "is off.")
-        .def_readonly("length_before_shortcut", &PlannerResult::length_before_shortcut,
-                      "The length of path_before_shortcut; nan unless solved.")
-        .def_readonly("shortcut_time_s", &PlannerResult::shortcut_time_s,
-                      "Seconds the shortcut took (0 when off); included in elapsed_s.")
-        .def_readonly("setup_s", &PlannerResult::setup_s,
-                      "Seconds the planner's construction took (inflation, free cells); not in elapsed_s. The\n"
-                      "time to a first solution including the set-up is setup_s + time_to_first_solution_s.")
-        .def_readonly("iterations", &PlannerResult::iterations, "Samples drawn.")
+        .def_readonly("path_length", &PlannerResult::path_length,
+                      "Sum of the path's segment lengths (world units); nan unless solved.")
+        .def_readonly("iterations", &PlannerResult::iterations, "Samples drawn (0 for an exact search).")
         .def_readonly("first_solution_iteration", &PlannerResult::first_solution_iteration,
                       "Samples drawn when the first solution appeared; -1 without one.")
         .def_readonly("time_to_first_solution_s", &PlannerResult::time_to_first_solution_s,
                       "Seconds from the call to the first solution; nan without one.")
-        .def_readonly("elapsed_s", &PlannerResult::elapsed_s, "Seconds the whole call took.")
+        .def_readonly("elapsed_s", &PlannerResult::elapsed_s, "Seconds the whole call took, the shortcut included.")
+        .def_readonly("setup_s", &PlannerResult::setup_s,
+                      "Seconds the planner's construction took (inflation, free cells); not in elapsed_s. The\n"
+                      "time to a first solution including the set-up is setup_s + time_to_first_solution_s.")
+        .def_readonly("tree", &PlannerResult::tree,
+                      "SearchTree grown from the start (the sampling planners); None for an exact search.")
+        .def_readonly("goal_tree", &PlannerResult::goal_tree,
+                      "SearchTree grown from the goal, costs to the goal (the two-tree planners); None otherwise.")
         .def_property_readonly(
-            "improvements",
-            [](const PlannerResult& r) {
-                const py::ssize_t n = static_cast<py::ssize_t>(r.improvements.size());
-                py::array_t<double> out({n, static_cast<py::ssize_t>(3)});
+            "convergence",
+            [](const PlannerResult& r) -> std::optional<py::array_t<double>> {
+                if (!r.convergence) return std::nullopt;
+                const std::vector<Improvement>& c = *r.convergence;
+                py::array_t<double> out({static_cast<py::ssize_t>(c.size()), static_cast<py::ssize_t>(3)});
                 double* o = out.mutable_data();
-                for (py::ssize_t i = 0; i < n; ++i) {
-                    o[3 * i] = static_cast<double>(r.improvements[i].iteration);
-                    o[3 * i + 1] = r.improvements[i].time_s;
-                    o[3 * i + 2] = r.improvements[i].length;
+                for (std::size_t i = 0; i < c.size(); ++i) {
+                    o[3 * i] = static_cast<double>(c[i].iteration);
+                    o[3 * i + 1] = c[i].time_s;
+                    o[3 * i + 2] = c[i].length;
                 }
                 return out;
             },
-            "float64 (M, 3): (iteration, time_s, best length) at every decrease of the best path length,\n"
-            "the first solution first; the lengths strictly decrease.")
+            "float64 (M, 3): (iteration, time_s, best length) at every decrease of the best path length, the\n"
+            "first solution first (lengths strictly decrease); the sampling planners; None for an exact search.")
         .def_readonly("gamma", &PlannerResult::gamma,
-                      "The RRT* radius constant used last (RRT*, Informed RRT*); nan for the others.")
+                      "The RRT* radius constant used last (RRT*, Informed RRT*: the informed set's); None otherwise.")
+        .def_readonly("shortcut", &PlannerResult::shortcut,
+                      "ShortcutReport (the planner's own path) when the shortcut ran; None otherwise.")
         .def("__repr__", [](const PlannerResult& r) {
             return std::string("PlannerResult(status='") + status_name(r.status) + "', path_length=" +
-                   float_repr(r.path_length) + ", tree_size=" + std::to_string(r.nodes.rows()) +
-                   ", iterations=" + std::to_string(r.iterations) + ")";
+                   float_repr(r.path_length) + ", iterations=" + std::to_string(r.iterations) + ")";
         });
 
-    py::class_<RrtPlanner> rrt(m, "RrtPlanner",
-                               "The sampling planners (RRT, RRT*, RRT-Connect, Informed RRT*) and the exact\n"
-                               "any-angle optimum for a point robot on an OccupancyGrid, with straight edges checked\n"
-                               "by the exact traversal and OMPL's nearest-neighbour structures.");
-    // keep_alive: without a robot radius the planner reads the caller's grid, not a copy.
-    rrt.def(py::init([](const OccupancyGrid& grid, const std::string& planner, const std::string& nearest,
-                         double step, double goal_bias, double goal_radius, py::handle max_iterations,
-                         double time_limit, std::optional<bool> keep_running, std::optional<double> gamma,
-                         double robot_radius, py::handle seed, bool shortcut) {
-                 const PlannerOptions o = make_options(planner, nearest, step, goal_bias, goal_radius, max_iterations,
-                                                       time_limit, keep_running, gamma, robot_radius, seed, shortcut);
-                 py::gil_scoped_release release;  // inflation and the free cells
-                 return RrtPlanner(grid, o);
-             }),
-             py::keep_alive<1, 2>(), py::arg("grid"), py::kw_only(), py::arg("planner"), py::arg("nearest"),
-             py::arg("step"), py::arg("goal_bias"), py::arg("goal_radius"), py::arg("max_iterations"),
-             py::arg("time_limit"), py::arg("keep_running").none(true), py::arg("gamma").none(true),
-             py::arg("robot_radius"), py::arg("seed"), py::arg("shortcut"), kOptionsDoc)
-        .def("plan", [](const RrtPlanner& p, py::handle start, py::handle goal) { return checked_plan(p, start, goal, "RrtPlanner.plan"); },
+    py::class_<Planner> planner(m, "Planner",
+                                "A planner of the registry (RRT, RRT*, RRT-Connect, Informed RRT*, the exact any-angle\n"
+                                "optimum) for a point robot on an OccupancyGrid: straight motions checked by the exact\n"
+                                "traversal, OMPL's nearest-neighbour structures.");
+    // keep_alive: without a robot radius the planner reads the caller's grid, not a copy. On the heap:
+    // its parts point into its own members, so it is never moved.
+    planner.def(py::init([](const OccupancyGrid& grid, const std::string& planner, const std::string& nearest,
+                            double step, double goal_bias, double goal_radius, py::handle max_iterations,
+                            double time_limit, std::optional<bool> keep_running, std::optional<double> gamma,
+                            double robot_radius, py::handle seed, bool shortcut) {
+                    const PlannerOptions o = make_options(planner, nearest, step, goal_bias, goal_radius, max_iterations,
+                                                          time_limit, keep_running, gamma, robot_radius, seed, shortcut);
+                    py::gil_scoped_release release;  // inflation and the free cells
+                    return std::make_unique<Planner>(grid, o);
+                }),
+                py::keep_alive<1, 2>(), py::arg("grid"), py::kw_only(), py::arg("planner"), py::arg("nearest"),
+                py::arg("step"), py::arg("goal_bias"), py::arg("goal_radius"), py::arg("max_iterations").none(true),
+                py::arg("time_limit"), py::arg("keep_running").none(true), py::arg("gamma").none(true),
+                py::arg("robot_radius"), py::arg("seed"), py::arg("shortcut"), kOptionsDoc)
+        .def("plan", [](const Planner& p, py::handle start, py::handle goal) { return checked_plan(p, start, goal, "RrtPlanner.plan"); },
              py::arg("start"), py::arg("goal"),
              "Plan from start to goal, each (x, y) in world units. Raises ValueError for a start or goal that\n"
              "is non-finite, outside the map or on an occupied (or inflated) cell.")
-        .def_property_readonly("planning_grid", [](const RrtPlanner& p) { return p.planning_grid(); },
+        .def_property_readonly("planning_grid", [](const Planner& p) { return p.planning_grid(); },
                                "A copy of the grid planned on: the input, with inflated obstacles.")
-        .def_property_readonly("setup_s", &RrtPlanner::setup_s,
+        .def_property_readonly("setup_s", &Planner::setup_s,
                                "Seconds the construction took: the inflation (robot_radius > 0), the free cells.")
-        .def_property_readonly("free_area", &RrtPlanner::free_area, "Area of the free cells (world units^2).")
-        .def_property_readonly("gamma", &RrtPlanner::gamma, "The RRT* radius constant.")
-        .def("near_radius", &RrtPlanner::near_radius, py::arg("n"),
+        .def_property_readonly("free_area", &Planner::free_area, "Area of the free cells (world units^2).")
+        .def_property_readonly("gamma", &Planner::gamma, "The RRT* radius constant a run starts with.")
+        .def("near_radius", &Planner::near_radius, py::arg("n"),
              "The RRT* neighbourhood radius with n vertices: min(gamma sqrt(log n / n), step).")
-        .def_property_readonly("planner", [](const RrtPlanner& p) { return planner_type_name(p.options().planner); },
+        .def_property_readonly("planner", [](const Planner& p) { return p.info().name; },
                                "The planner's canonical name (one of PLANNERS).")
-        .def_property_readonly("nearest", [](const RrtPlanner& p) { return nearest_neighbors_name(p.options().nearest); },
-                               "The nearest-neighbour structure's canonical name.");
+        .def_property_readonly("nearest", [](const Planner& p) { return nearest_neighbors_name(p.options().nearest); },
+                               "The nearest-neighbour structure's canonical name.")
+        .def_property_readonly("max_iterations", [](const Planner& p) { return p.options().max_iterations; },
+                               "The iteration budget: samples drawn at most; None: none (the time limit ends a run).");
     // The resolved options, one read-only property each.
-    def_option(rrt, "step", &PlannerOptions::step, "Maximum edge length.");
-    def_option(rrt, "goal_bias", &PlannerOptions::goal_bias, "Probability that a sample is the goal point.");
-    def_option(rrt, "goal_radius", &PlannerOptions::goal_radius, "A vertex this close to the goal connects to it.");
-    def_option(rrt, "max_iterations", &PlannerOptions::max_iterations, "The iteration budget: samples drawn at most.");
-    def_option(rrt, "time_limit", &PlannerOptions::time_limit_s, "The wall-clock budget in seconds.");
-    def_option(rrt, "keep_running", &PlannerOptions::keep_running,
+    def_option(planner, "step", &PlannerOptions::step, "Maximum edge length.");
+    def_option(planner, "goal_bias", &PlannerOptions::goal_bias, "Probability that a sample is the goal point.");
+    def_option(planner, "goal_radius", &PlannerOptions::goal_radius, "A vertex this close to the goal connects to it.");
+    def_option(planner, "time_limit", &PlannerOptions::time_limit_s, "The wall-clock budget in seconds.");
+    def_option(planner, "keep_running", &PlannerOptions::keep_running,
                "Whether sampling goes on after the first solution (None resolved to the planner's choice).");
-    def_option(rrt, "robot_radius", &PlannerOptions::robot_radius, "The radius the obstacles were inflated by.");
-    def_option(rrt, "seed", &PlannerOptions::seed, "The generator's seed.");
-    def_option(rrt, "shortcut", &PlannerOptions::shortcut, "Whether the path is shortcut after planning.");
+    def_option(planner, "robot_radius", &PlannerOptions::robot_radius, "The radius the obstacles were inflated by.");
+    def_option(planner, "seed", &PlannerOptions::seed, "The generator's seed.");
+    def_option(planner, "shortcut", &PlannerOptions::shortcut, "Whether the path is shortcut after planning.");
 
     py::class_<AnyAngleOptimum>(m, "AnyAngleOptimum",
                                 "The shortest path of straight segments that segment_is_free accepts, from\n"

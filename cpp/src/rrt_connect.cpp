@@ -5,125 +5,132 @@
 #include <utility>
 #include <vector>
 
-#include "gridnav/segment_check.hpp"
 #include "search_tree.hpp"
 
 namespace gridnav {
 
 namespace {
 
-using detail::distance;
-using detail::Tree;
-
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
-// One of the two trees, and the direction the path travels its edges.
-struct Side {
-    Side(NearestNeighborsType type, bool from_start) : tree(type), from_start(from_start) {}
+template <class Problem>
+class RrtConnectSearch {
+public:
+    using Space = typename Problem::SpaceType;
+    using State = typename Problem::State;
 
-    bool edge_free(const OccupancyGrid& grid, const Vector2& parent, const Vector2& child) const {
-        return from_start ? segment_is_free(grid, parent, child) : segment_is_free(grid, child, parent);
+    RrtConnectSearch(const Problem& p, std::mt19937_64& rng, PlannerResult& r)
+        : p_(p), rng_(rng), r_(r), start_side_(p.space, p.options.nearest, true),
+          goal_side_(p.space, p.options.nearest, false) {
+        start_side_.tree.add(p.start, -1, 0.0);
+        goal_side_.tree.add(p.goal.state, -1, 0.0);
+        if (p.start == p.goal.state) offer(0, 0, 0);  // the two roots coincide
     }
 
-    Tree tree;
-    bool from_start;  // the start tree: the path goes parent -> child; the goal tree: child -> parent
-};
+    bool solved() const { return best_start_ != kNone; }
 
-// Steer from vertex i toward `target` by at most the step; the new vertex, or kNone when its edge is
-// blocked.
-std::size_t step_toward(const PlanningQuery& q, Side& side, std::size_t i, const Vector2& target) {
-    const Vector2 p = side.tree.point(i);
-    const double d = distance(p, target);
-    const Vector2 x_new = d <= q.options.step ? target : Vector2(p + (target - p) * (q.options.step / d));
-    if (!side.edge_free(q.grid, p, x_new)) return kNone;
-    return side.tree.add(x_new, static_cast<long long>(i), side.tree.cost(i) + distance(p, x_new));
-}
-
-// Connect: steps toward `target` until the tree reaches it (its vertex there) or an edge is blocked
-// or the time budget runs out (kNone). A step that ends within `step` of the target ends exactly on it.
-std::size_t connect(const PlanningQuery& q, Side& side, const Vector2& target) {
-    std::size_t i = side.tree.nearest(target);
-    while (side.tree.point(i) != target) {
-        if (q.out_of_time()) return kNone;
-        i = step_toward(q, side, i, target);
-        if (i == kNone) return kNone;
-    }
-    return i;
-}
-
-}  // namespace
-
-void rrt_connect(const PlanningQuery& q, std::mt19937_64& rng, PlannerResult& r) {
-    const PlannerOptions& o = q.options;
-    Side start_side(o.nearest, true);
-    Side goal_side(o.nearest, false);
-    start_side.tree.add(q.start, -1, 0.0);
-    goal_side.tree.add(q.goal, -1, 0.0);
-
-    // The best connection: a vertex of each tree at the same point.
-    std::size_t best_start = kNone;
-    std::size_t best_goal = kNone;
-    double best_length = std::numeric_limits<double>::infinity();
-    auto offer = [&](std::size_t i_start, std::size_t i_goal, long long iteration) {
-        const double length = start_side.tree.cost(i_start) + goal_side.tree.cost(i_goal);
-        if (length < best_length) {
-            best_length = length;
-            best_start = i_start;
-            best_goal = i_goal;
-            record_improvement(r, iteration, q.seconds(), length);
-        }
-    };
-
-    r.stop_reason = StopReason::IterationBudget;
-    if (q.start == q.goal) offer(0, 0, 0);  // the two roots coincide
-    if (best_start != kNone && !o.keep_running) {
-        r.stop_reason = StopReason::FirstSolution;
-    } else {
-        Side* a = &start_side;
-        Side* b = &goal_side;
-        Vector2 x_rand;
-        for (long long it = 1; it <= o.max_iterations; ++it) {
-            if (q.out_of_time()) {
-                r.stop_reason = StopReason::TimeLimit;
-                break;
-            }
-            r.iterations = it;
-            if (q.free_cells.sample(rng, x_rand)) {
-                const std::size_t i_near = a->tree.nearest(x_rand);
-                const std::size_t i_new =
-                    distance(a->tree.point(i_near), x_rand) > 0.0 ? step_toward(q, *a, i_near, x_rand) : kNone;
-                if (i_new != kNone) {
-                    const Vector2 x_new = a->tree.point(i_new);
-                    const std::size_t j = connect(q, *b, x_new);
-                    if (j != kNone) {
-                        if (a->from_start) {
-                            offer(i_new, j, it);
-                        } else {
-                            offer(j, i_new, it);
-                        }
-                        if (!o.keep_running) {
-                            r.stop_reason = StopReason::FirstSolution;
-                            break;
-                        }
+    void iterate(long long it) {
+        State x_rand;
+        if (p_.space.sample_free(rng_, x_rand)) {
+            const std::size_t i_near = a_->tree.nearest(x_rand);
+            const std::size_t i_new =
+                p_.space.distance(a_->tree.point(i_near), x_rand) > 0.0 ? step_toward(*a_, i_near, x_rand) : kNone;
+            if (i_new != kNone) {
+                const State x_new = a_->tree.point(i_new);
+                const std::size_t j = connect(*b_, x_new);
+                if (j != kNone) {
+                    if (a_->from_start) {
+                        offer(i_new, j, it);
+                    } else {
+                        offer(j, i_new, it);
                     }
                 }
             }
-            std::swap(a, b);
+        }
+        std::swap(a_, b_);
+    }
+
+    void finish() {
+        r_.tree = start_side_.tree.arrays();
+        r_.goal_tree = goal_side_.tree.arrays();
+        if (best_start_ == kNone) {
+            r_.status = PlannerStatus::NoPath;
+            return;
+        }
+        // Start tree from the root to the junction, then the goal tree from beyond the junction to its root.
+        std::vector<State> points = start_side_.tree.path_to_root(best_start_);
+        std::reverse(points.begin(), points.end());
+        const std::vector<State> to_goal = goal_side_.tree.path_to_root(best_goal_);
+        points.insert(points.end(), to_goal.begin() + 1, to_goal.end());
+        set_solved_path(r_, points);
+    }
+
+private:
+    // One of the two trees, and the direction the path travels its edges.
+    struct Side {
+        Side(const Space& space, NearestNeighborsType type, bool from_start) : tree(space, type), from_start(from_start) {}
+        detail::Tree<Space> tree;
+        bool from_start;  // the start tree: the path goes parent -> child; the goal tree: child -> parent
+    };
+
+    bool motion_valid(const Side& side, const State& parent, const State& child) const {
+        return side.from_start ? p_.validity.motion_valid(parent, child) : p_.validity.motion_valid(child, parent);
+    }
+
+    // Steer from vertex i toward `target` by at most the step; the new vertex, or kNone when its
+    // motion is invalid.
+    std::size_t step_toward(Side& side, std::size_t i, const State& target) {
+        const State x = side.tree.point(i);
+        const State x_new = p_.space.steer(x, target, p_.space.distance(x, target), p_.options.step);
+        if (!motion_valid(side, x, x_new)) return kNone;
+        return side.tree.add(x_new, static_cast<long long>(i), side.tree.cost(i) + p_.space.distance(x, x_new));
+    }
+
+    // Connect: steps toward `target` until the tree reaches it (its vertex there) or a motion is
+    // invalid or the time budget runs out (kNone). A step that ends within `step` of the target ends
+    // exactly on it.
+    std::size_t connect(Side& side, const State& target) {
+        std::size_t i = side.tree.nearest(target);
+        while (side.tree.point(i) != target) {
+            if (p_.budget.out_of_time()) return kNone;
+            i = step_toward(side, i, target);
+            if (i == kNone) return kNone;
+        }
+        return i;
+    }
+
+    // The best connection: a vertex of each tree at the same state.
+    void offer(std::size_t i_start, std::size_t i_goal, long long iteration) {
+        const double length = start_side_.tree.cost(i_start) + goal_side_.tree.cost(i_goal);
+        if (length < best_length_) {
+            best_length_ = length;
+            best_start_ = i_start;
+            best_goal_ = i_goal;
+            record_improvement(r_, iteration, p_.budget.seconds(), length);
         }
     }
 
-    start_side.tree.export_to(r.nodes, r.parents, r.costs);
-    goal_side.tree.export_to(r.goal_nodes, r.goal_parents, r.goal_costs);
-    if (best_start == kNone) {
-        r.status = PlannerStatus::NoPath;
-        return;
-    }
-    // Start tree from the root to the junction, then the goal tree from beyond the junction to its root.
-    std::vector<Vector2> points = start_side.tree.path_to_root(best_start);
-    std::reverse(points.begin(), points.end());
-    const std::vector<Vector2> to_goal = goal_side.tree.path_to_root(best_goal);
-    points.insert(points.end(), to_goal.begin() + 1, to_goal.end());
-    set_solved_path(r, points);
+    const Problem& p_;
+    std::mt19937_64& rng_;
+    PlannerResult& r_;
+    Side start_side_;
+    Side goal_side_;
+    Side* a_ = &start_side_;
+    Side* b_ = &goal_side_;
+    std::size_t best_start_ = kNone;
+    std::size_t best_goal_ = kNone;
+    double best_length_ = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace
+
+template <class Problem>
+void rrt_connect(const Problem& problem, std::mt19937_64& rng, PlannerResult& result) {
+    RrtConnectSearch<Problem> search(problem, rng, result);
+    run_iterations(problem.budget, problem.options.keep_running, search, result);
+    search.finish();
 }
+
+template void rrt_connect<PointProblem>(const PointProblem&, std::mt19937_64&, PlannerResult&);
 
 }  // namespace gridnav

@@ -10,10 +10,12 @@
 #include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
 
 #include "gridnav/memory_budget.hpp"
+#include "gridnav/point_space.hpp"
 
 namespace gridnav::detail {
 
-Tree::Tree(NearestNeighborsType type) : type_(type) {
+template <class Space>
+Tree<Space>::Tree(const Space& space, NearestNeighborsType type) : space_(&space), type_(type) {
     switch (type) {
         case NearestNeighborsType::Gnat:
             nn_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<std::size_t>>();
@@ -28,11 +30,12 @@ Tree::Tree(NearestNeighborsType type) : type_(type) {
     nn_->setDistanceFunction([this](const std::size_t& a, const std::size_t& b) { return distance(at(a), at(b)); });
 }
 
-std::size_t Tree::add(const Vector2& p, long long parent, double cost) {
+template <class Space>
+std::size_t Tree<Space>::add(const State& p, long long parent, double cost) {
     const std::size_t i = points_.size();
     if (i == points_.capacity()) {  // the vectors are about to grow: by doubling, as std::vector does
         const double next = std::max(16.0, 2.0 * static_cast<double>(i));
-        require_memory(next * kVertexBytes, "growing a tree of " + std::to_string(i) + " vertices", "RrtPlanner.plan");
+        require_memory(next * kVertexBytes<State>, "growing a tree of " + std::to_string(i) + " vertices", "RrtPlanner.plan");
     }
     points_.push_back(p);
     parents_.push_back(parent);
@@ -43,7 +46,8 @@ std::size_t Tree::add(const Vector2& p, long long parent, double cost) {
     return i;
 }
 
-void Tree::index_new_vertices() {
+template <class Space>
+void Tree<Space>::index_new_vertices() {
     if (!indexed()) return;
     if (in_nn_ + 1 == points_.size()) {
         nn_->add(in_nn_++);
@@ -57,7 +61,8 @@ void Tree::index_new_vertices() {
 
 // One query decides: the two nearest show whether there is a tie at all, and only then (rarely) are
 // all equally near vertices gathered.
-std::size_t Tree::nearest(const Vector2& q) {
+template <class Space>
+std::size_t Tree<Space>::nearest(const State& q) {
     query_ = q;
     if (!indexed()) {  // strict <: the oldest of equally near vertices wins, as below
         std::size_t best = 0;
@@ -86,7 +91,8 @@ std::size_t Tree::nearest(const Vector2& q) {
 
 // The structures sort by distance, with ties in their internal order: index order is the one order
 // that every structure gives alike.
-void Tree::near(const Vector2& q, double radius, std::vector<std::size_t>& out) {
+template <class Space>
+void Tree<Space>::near(const State& q, double radius, std::vector<std::size_t>& out) {
     query_ = q;
     if (!indexed()) {  // within the radius, ends included, as OMPL's structures count them
         out.clear();
@@ -101,7 +107,8 @@ void Tree::near(const Vector2& q, double radius, std::vector<std::size_t>& out) 
 
 // Costs along a tree path only grow (each is its parent's plus a length >= 0, in floating point too),
 // and a rewire needs cost(parent) + length < cost(i); so the parent is never below i: no cycles.
-void Tree::reparent(std::size_t i, std::size_t parent, double cost) {
+template <class Space>
+void Tree<Space>::reparent(std::size_t i, std::size_t parent, double cost) {
     std::vector<std::size_t>& old = children_[static_cast<std::size_t>(parents_[i])];
     old.erase(std::find(old.begin(), old.end(), i));
     parents_[i] = static_cast<long long>(parent);
@@ -118,7 +125,8 @@ void Tree::reparent(std::size_t i, std::size_t parent, double cost) {
     }
 }
 
-std::vector<long long> Tree::keep_only(const std::vector<char>& keep) {
+template <class Space>
+std::vector<long long> Tree<Space>::keep_only(const std::vector<char>& keep) {
     const std::size_t n = points_.size();
     std::vector<long long> index(n, -1);
     std::size_t kept = 0;
@@ -148,23 +156,25 @@ std::vector<long long> Tree::keep_only(const std::vector<char>& keep) {
     return index;
 }
 
-std::vector<Vector2> Tree::path_to_root(std::size_t i) const {
-    std::vector<Vector2> out;
+template <class Space>
+std::vector<typename Space::State> Tree<Space>::path_to_root(std::size_t i) const {
+    std::vector<State> out;
     for (long long v = static_cast<long long>(i); v >= 0; v = parents_[static_cast<std::size_t>(v)]) {
         out.push_back(points_[static_cast<std::size_t>(v)]);
     }
     return out;
 }
 
-void Tree::export_to(Points2& nodes, std::vector<long long>& parents, std::vector<double>& costs) const {
-    const std::size_t n = points_.size();
-    nodes.resize(static_cast<Eigen::Index>(n), 2);
-    for (std::size_t i = 0; i < n; ++i) {
-        nodes(static_cast<Eigen::Index>(i), 0) = points_[i].x();
-        nodes(static_cast<Eigen::Index>(i), 1) = points_[i].y();
-    }
-    parents = parents_;
-    costs = costs_;
+template <class Space>
+TreeArrays Tree<Space>::arrays() const {
+    TreeArrays out;
+    out.nodes.resize(static_cast<Eigen::Index>(points_.size()), Space::kDimension);
+    for (std::size_t i = 0; i < points_.size(); ++i) Space::write(points_[i], out.nodes.row(static_cast<Eigen::Index>(i)).data());
+    out.parents = parents_;
+    out.costs = costs_;
+    return out;
 }
+
+template class Tree<PointSpace>;
 
 }  // namespace gridnav::detail

@@ -6,7 +6,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'PlannerResult', 'RrtPlanner', 'ScanInserter', 'SensorModel', 'any_angle_optimum', 'cast_ray', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'log_odds_to_probability', 'memory_limit', 'physical_memory', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'require_memory', 'segment_is_free', 'set_memory_limit']
+__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'Planner', 'PlannerResult', 'ScanInserter', 'SearchTree', 'SensorModel', 'ShortcutReport', 'any_angle_optimum', 'cast_ray', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'log_odds_to_probability', 'memory_limit', 'physical_memory', 'planner_defaults', 'planner_registry', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'require_memory', 'segment_is_free', 'set_memory_limit']
 class GridGeometry:
     """
     Size, resolution and placement of a grid. Cell (ix, iy) covers
@@ -343,21 +343,70 @@ class ScanInserter:
         """
         Bytes of working memory kept between calls.
         """
-class PlannerResult:
+class SearchTree:
     """
-    What one planning call found. Arrays are fresh copies on every access.
+    A search tree as arrays (fresh copies on every access); row 0 is the root.
     """
+    def __len__(self) -> int:
+        ...
     def __repr__(self) -> str:
         ...
     @property
     def costs(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        float64 (N,): length of the tree path from the start to each vertex.
+        float64 (N,): the length of the tree path between the root and each vertex.
+        """
+    @property
+    def nodes(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (N, D): the vertices' states (D = 2 for a point: x, y).
+        """
+    @property
+    def parents(self) -> numpy.typing.NDArray[numpy.int64]:
+        """
+        int64 (N,): each vertex's parent index, -1 for the root.
+        """
+    @property
+    def size(self) -> int:
+        """
+        N, the number of vertices.
+        """
+class ShortcutReport:
+    """
+    The path as the planner found it, before the shortcut replaced it.
+    """
+    @property
+    def length_before(self) -> float:
+        """
+        Its length.
+        """
+    @property
+    def path_before(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (K, 2): the planner's own path.
+        """
+    @property
+    def time_s(self) -> float:
+        """
+        Seconds the shortcut took; included in elapsed_s.
+        """
+class PlannerResult:
+    """
+    What one planning call found: a core every planner fills, and the parts that apply
+    to its planner only (None elsewhere). Arrays are fresh copies on every access.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def convergence(self) -> numpy.typing.NDArray[numpy.float64] | None:
+        """
+        float64 (M, 3): (iteration, time_s, best length) at every decrease of the best path length, the
+        first solution first (lengths strictly decrease); the sampling planners; None for an exact search.
         """
     @property
     def elapsed_s(self) -> float:
         """
-        Seconds the whole call took.
+        Seconds the whole call took, the shortcut included.
         """
     @property
     def first_solution_iteration(self) -> int:
@@ -365,64 +414,25 @@ class PlannerResult:
         Samples drawn when the first solution appeared; -1 without one.
         """
     @property
-    def gamma(self) -> float:
+    def gamma(self) -> float | None:
         """
-        The RRT* radius constant used last (RRT*, Informed RRT*); nan for the others.
-        """
-    @property
-    def goal_costs(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        float64 (M,): length of the tree path from each vertex to the goal.
+        The RRT* radius constant used last (RRT*, Informed RRT*: the informed set's); None otherwise.
         """
     @property
-    def goal_nodes(self) -> numpy.typing.NDArray[numpy.float64]:
+    def goal_tree(self) -> SearchTree | None:
         """
-        float64 (M, 2): the vertices of RRT-Connect's tree grown from the goal; row 0 is the goal;
-        (0, 2) for the other planners.
-        """
-    @property
-    def goal_parents(self) -> numpy.typing.NDArray[numpy.int64]:
-        """
-        int64 (M,): each vertex's parent index in goal_nodes, -1 for the root.
-        """
-    @property
-    def improvements(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        float64 (M, 3): (iteration, time_s, best length) at every decrease of the best path length,
-        the first solution first; the lengths strictly decrease.
+        SearchTree grown from the goal, costs to the goal (the two-tree planners); None otherwise.
         """
     @property
     def iterations(self) -> int:
         """
-        Samples drawn.
-        """
-    @property
-    def length_before_shortcut(self) -> float:
-        """
-        The length of path_before_shortcut; nan unless solved.
-        """
-    @property
-    def nodes(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        float64 (N, 2): the vertices of the tree grown from the start (RRT-Connect's start tree); row 0
-        is the start; (0, 2) for 'any-angle'.
-        """
-    @property
-    def parents(self) -> numpy.typing.NDArray[numpy.int64]:
-        """
-        int64 (N,): each vertex's parent index in nodes, -1 for the root.
+        Samples drawn (0 for an exact search).
         """
     @property
     def path(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         float64 (K, 2): the path from the start point to exactly the goal point;
         (0, 2) unless solved.
-        """
-    @property
-    def path_before_shortcut(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        float64 (K, 2): the path as the planner found it; equal to path when shortcut
-        is off.
         """
     @property
     def path_length(self) -> float:
@@ -436,9 +446,9 @@ class PlannerResult:
         time to a first solution including the set-up is setup_s + time_to_first_solution_s.
         """
     @property
-    def shortcut_time_s(self) -> float:
+    def shortcut(self) -> ShortcutReport | None:
         """
-        Seconds the shortcut took (0 when off); included in elapsed_s.
+        ShortcutReport (the planner's own path) when the shortcut ran; None otherwise.
         """
     @property
     def solved(self) -> bool:
@@ -448,12 +458,12 @@ class PlannerResult:
     @property
     def status(self) -> str:
         """
-        'solved' or 'no_path' (the budget ran out first).
+        'solved' or 'no_path' (the budget ran out first, or an exact search proved none).
         """
     @property
     def stop_reason(self) -> str:
         """
-        'first_solution', 'iteration_budget', 'time_limit', or 'search_complete' (any-angle).
+        'first_solution', 'iteration_budget', 'time_limit', or 'search_complete' (an exact search).
         """
     @property
     def time_to_first_solution_s(self) -> float:
@@ -461,15 +471,15 @@ class PlannerResult:
         Seconds from the call to the first solution; nan without one.
         """
     @property
-    def tree_size(self) -> int:
+    def tree(self) -> SearchTree | None:
         """
-        N: the number of the start tree's vertices (rows of nodes).
+        SearchTree grown from the start (the sampling planners); None for an exact search.
         """
-class RrtPlanner:
+class Planner:
     """
-    The sampling planners (RRT, RRT*, RRT-Connect, Informed RRT*) and the exact
-    any-angle optimum for a point robot on an OccupancyGrid, with straight edges checked
-    by the exact traversal and OMPL's nearest-neighbour structures.
+    A planner of the registry (RRT, RRT*, RRT-Connect, Informed RRT*, the exact any-angle
+    optimum) for a point robot on an OccupancyGrid: straight motions checked by the exact
+    traversal, OMPL's nearest-neighbour structures.
     """
     def __init__(self, grid: OccupancyGrid, *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.Any, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, robot_radius: typing.SupportsFloat | typing.SupportsIndex, seed: typing.Any, shortcut: bool) -> None:
         """
@@ -479,17 +489,16 @@ class RrtPlanner:
         (exact brute force) (NEAREST_NEIGHBORS). step: maximum edge length (world units, > 0).
         goal_bias: probability in [0, 1] that a sample is the goal point.
         goal_radius: a vertex this close to the goal (world units, >= 0) connects to it; the path ends exactly
-        at the goal point. max_iterations (>= 1), time_limit (seconds, > 0, inf allowed): the budgets; the
-        first one reached ends the run. keep_running: keep sampling after the first solution to shorten it;
+        at the goal point. max_iterations (>= 1, or None: no iteration budget, then time_limit must be
+        finite), time_limit (seconds, > 0, inf allowed): the budgets; the first one reached ends the run.
+        keep_running: keep sampling after the first solution to shorten it;
         None: True for 'rrt-star' and 'informed-rrt-star', False for the others. gamma: RRT* radius constant
         (> 0); None: 1.1 x Karaman & Frazzoli's bound sqrt(6 mu / pi) from the free area mu (Informed RRT*:
         from the informed set's area once it prunes). robot_radius: obstacles are inflated by it first (world
         units, >= 0). seed: the generator's seed (an integer in [0, 2^64)); the same seed gives the same tree
         and path bit for bit when the iteration budget ends the run. shortcut: shorten the path afterwards by
-        straight segments the exact check accepts (path_before_shortcut keeps the planner's own).
-        'rrt-connect' uses no goal_bias, goal_radius or gamma (its goal tree is rooted at the goal point);
-        'any-angle' is the exact optimum: it uses robot_radius, shortcut and (for the shortcut) seed, and no
-        budget.
+        straight segments the exact check accepts (result.shortcut keeps the planner's own path).
+        Which planner reads which option: planner_registry()'s 'options'.
         With robot_radius 0 the planner reads the grid passed in (it keeps it alive): do not change that grid
         while the planner is in use.
         Raises ValueError naming the option for a bad value, TypeError for a missing option.
@@ -511,7 +520,7 @@ class RrtPlanner:
     @property
     def gamma(self) -> float:
         """
-        The RRT* radius constant.
+        The RRT* radius constant a run starts with.
         """
     @property
     def goal_bias(self) -> float:
@@ -529,9 +538,9 @@ class RrtPlanner:
         Whether sampling goes on after the first solution (None resolved to the planner's choice).
         """
     @property
-    def max_iterations(self) -> int:
+    def max_iterations(self) -> int | None:
         """
-        The iteration budget: samples drawn at most.
+        The iteration budget: samples drawn at most; None: none (the time limit ends a run).
         """
     @property
     def nearest(self) -> str:
@@ -727,6 +736,18 @@ def memory_limit() -> int:
 def physical_memory() -> int:
     """
     Bytes of physical memory of the machine; 0 when unknown.
+    """
+def planner_defaults() -> dict:
+    """
+    The default of every planner option (PlannerOptions' initial values), as the keyword arguments of
+    Planner take them; keep_running None: the planner's own choice (its 'anytime').
+    """
+def planner_registry() -> tuple:
+    """
+    The planners, in order: one dict each with name, aliases, title, kind ('single-tree', 'two-trees' or
+    'exact-search'), anytime (improves its path while it runs: keep_running's default), options (the
+    options it reads) and summary (one line). The one table the Python package derives its planner
+    choices, traits and help from.
     """
 def probability_to_log_odds(probability: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """

@@ -5,10 +5,12 @@
 #include <doctest/doctest.h>
 
 #include <limits>
+#include <optional>
+#include <vector>
 
 #include "canonical_world.hpp"
 #include "gridnav/occupancy_grid.hpp"
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 #include "gridnav/segment_check.hpp"
 
 namespace gridnav::test {
@@ -22,16 +24,27 @@ inline PlannerOptions options(PlannerType type, std::uint64_t seed, long long it
     o.seed = seed;
     o.max_iterations = iterations;
     o.time_limit_s = std::numeric_limits<double>::infinity();  // the iteration budget decides
-    o.keep_running = default_keep_running(type);
+    o.keep_running = planner_info(type).anytime;
     return o;
+}
+
+// The convergence of a sampling planner's run (each decrease of the best length); empty for a result
+// without one (an exact search's, or a refused query's).
+inline const std::vector<Improvement>& improvements(const PlannerResult& r) {
+    static const std::vector<Improvement> none;
+    return r.convergence ? *r.convergence : none;
+}
+
+inline bool same_arrays(const std::optional<TreeArrays>& a, const std::optional<TreeArrays>& b) {
+    if (a.has_value() != b.has_value()) return false;
+    return !a || (a->nodes.rows() == b->nodes.rows() && a->nodes == b->nodes && a->parents == b->parents &&
+                  a->costs == b->costs);
 }
 
 // The same trees, path and iteration count, bit for bit.
 inline bool same_tree(const PlannerResult& a, const PlannerResult& b) {
-    return a.nodes.rows() == b.nodes.rows() && a.nodes == b.nodes && a.parents == b.parents && a.costs == b.costs &&
-           a.goal_nodes.rows() == b.goal_nodes.rows() && a.goal_nodes == b.goal_nodes &&
-           a.goal_parents == b.goal_parents && a.path.rows() == b.path.rows() && a.path == b.path &&
-           a.iterations == b.iterations;
+    return same_arrays(a.tree, b.tree) && same_arrays(a.goal_tree, b.goal_tree) && a.path.rows() == b.path.rows() &&
+           a.path == b.path && a.iterations == b.iterations;
 }
 
 inline double distance(const Vector2& a, const Vector2& b) { return (a - b).norm(); }
@@ -53,12 +66,12 @@ inline void check_solution(const OccupancyGrid& world, const PlannerResult& r, c
     }
     CHECK(r.path_length == doctest::Approx(length).epsilon(1e-12));
     CHECK(r.path_length >= distance(start, goal));
-    CHECK(r.parents.size() == static_cast<std::size_t>(r.nodes.rows()));
-    if (r.nodes.rows() == 0) return;  // "any-angle" grows no tree
-    CHECK(r.parents[0] == -1);
-    for (std::size_t i = 1; i < r.parents.size(); ++i) {
-        REQUIRE(r.parents[i] >= 0);
-        REQUIRE(r.parents[i] < static_cast<long long>(r.parents.size()));
+    if (!r.tree) return;  // "any-angle" grows no tree
+    CHECK(r.tree->parents.size() == static_cast<std::size_t>(r.tree->nodes.rows()));
+    CHECK(r.tree->parents[0] == -1);
+    for (std::size_t i = 1; i < r.tree->parents.size(); ++i) {
+        REQUIRE(r.tree->parents[i] >= 0);
+        REQUIRE(r.tree->parents[i] < static_cast<long long>(r.tree->parents.size()));
     }
 }
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 #include "planning_checks.hpp"
 
 using namespace gridnav;
@@ -63,7 +63,7 @@ TEST_CASE("every planner: an enclosed goal gives no path within the budget, behi
             CHECK(r.status == PlannerStatus::NoPath);
             CHECK(r.path.rows() == 0);
             CHECK(std::isnan(r.path_length));
-            CHECK(r.improvements.empty());
+            CHECK(test::improvements(r).empty());
             CHECK(std::isnan(r.time_to_first_solution_s));
             if (samples_budget(type)) {
                 CHECK(r.stop_reason == StopReason::IterationBudget);
@@ -102,11 +102,11 @@ TEST_CASE("every sampling planner that keeps running uses its whole iteration bu
         test::check_solution(world, r, kStart, kGoal);
         CHECK(r.stop_reason == StopReason::IterationBudget);
         CHECK(r.iterations == 2500);
-        REQUIRE_FALSE(r.improvements.empty());
-        for (std::size_t i = 1; i < r.improvements.size(); ++i) {
-            CHECK(r.improvements[i].length < r.improvements[i - 1].length);
+        REQUIRE_FALSE(test::improvements(r).empty());
+        for (std::size_t i = 1; i < test::improvements(r).size(); ++i) {
+            CHECK(test::improvements(r)[i].length < test::improvements(r)[i - 1].length);
         }
-        CHECK(r.improvements.back().length == doctest::Approx(r.path_length).epsilon(1e-12));
+        CHECK(test::improvements(r).back().length == doctest::Approx(r.path_length).epsilon(1e-12));
     }
 }
 
@@ -114,7 +114,7 @@ TEST_CASE("every planner answers many queries from one object, and reports its s
     const OccupancyGrid world = test::canonical_world();
     for (PlannerType type : kAll) {
         CAPTURE(planner_type_name(type));
-        const RrtPlanner planner(world, test::options(type, 9, 2000));
+        const Planner planner(world, test::options(type, 9, 2000));
         CHECK(planner.setup_s() > 0.0);
         for (const Vector2& goal : {kGoal, Vector2(900, 100), Vector2(400, 700)}) {
             const PlannerResult r = planner.plan(kStart, goal);

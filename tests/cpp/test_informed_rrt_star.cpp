@@ -6,7 +6,7 @@
 #include <random>
 
 #include "gridnav/informed_sampling.hpp"
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 #include "planning_checks.hpp"
 
 using namespace gridnav;
@@ -67,36 +67,36 @@ TEST_CASE("Informed RRT* finds RRT*'s first solution from the same seed, then pr
         const PlannerResult star = plan(world, kStart, kGoal, test::options(PlannerType::RrtStar, seed, 12000));
         const PlannerResult informed = plan(world, kStart, kGoal, test::options(PlannerType::InformedRrtStar, seed, 12000));
         test::check_solution(world, informed, kStart, kGoal);
-        REQUIRE_FALSE(star.improvements.empty());
-        REQUIRE_FALSE(informed.improvements.empty());
+        REQUIRE_FALSE(test::improvements(star).empty());
+        REQUIRE_FALSE(test::improvements(informed).empty());
         // Before the first solution both sample the free cells alike.
         CHECK(informed.first_solution_iteration == star.first_solution_iteration);
-        CHECK(informed.improvements[0].length == star.improvements[0].length);
+        CHECK(test::improvements(informed)[0].length == test::improvements(star)[0].length);
         CHECK(informed.iterations == 12000);
-        for (std::size_t i = 1; i < informed.improvements.size(); ++i) {
-            CHECK(informed.improvements[i].length < informed.improvements[i - 1].length);
+        for (std::size_t i = 1; i < test::improvements(informed).size(); ++i) {
+            CHECK(test::improvements(informed)[i].length < test::improvements(informed)[i - 1].length);
         }
         // Pruning kept a tree: every vertex's cost is its parent's plus the edge, and it reaches the root.
-        const std::size_t n = informed.parents.size();
-        CHECK(n < static_cast<std::size_t>(star.nodes.rows()));
+        const std::size_t n = informed.tree->parents.size();
+        CHECK(n < static_cast<std::size_t>(star.tree->nodes.rows()));
         for (std::size_t i = 1; i < n; ++i) {
-            const long long p = informed.parents[i];
+            const long long p = informed.tree->parents[i];
             REQUIRE(p >= 0);
             REQUIRE(p < static_cast<long long>(n));
-            const double edge = (informed.nodes.row(static_cast<Eigen::Index>(i)) - informed.nodes.row(p)).norm();
-            REQUIRE(informed.costs[i] == doctest::Approx(informed.costs[static_cast<std::size_t>(p)] + edge).epsilon(1e-12));
+            const double edge = (informed.tree->nodes.row(static_cast<Eigen::Index>(i)) - informed.tree->nodes.row(p)).norm();
+            REQUIRE(informed.tree->costs[i] == doctest::Approx(informed.tree->costs[static_cast<std::size_t>(p)] + edge).epsilon(1e-12));
         }
         for (std::size_t i = 0; i < n; ++i) {
             std::size_t v = i;
             for (std::size_t hops = 0; v != 0; ++hops) {
                 REQUIRE(hops < n);
-                v = static_cast<std::size_t>(informed.parents[v]);
+                v = static_cast<std::size_t>(informed.tree->parents[v]);
             }
         }
         CHECK(informed.path_length >= kOptimum);
         CHECK(informed.path_length < 1.01 * kOptimum);
         // The radius constant shrank with the informed set.
-        CHECK(informed.gamma < star.gamma);
+        CHECK(*informed.gamma < *star.gamma);
     }
 }
 
@@ -106,7 +106,7 @@ TEST_CASE("Informed RRT* keeps an explicit gamma, and stops at its first solutio
     o.gamma = 900.0;
     const PlannerResult r = plan(world, kStart, kGoal, o);
     test::check_solution(world, r, kStart, kGoal);
-    CHECK(r.gamma == 900.0);
+    CHECK(r.gamma == 900.0);  // optional<double> compares with its value
     o.keep_running = false;
     const PlannerResult first = plan(world, kStart, kGoal, o);
     CHECK(first.stop_reason == StopReason::FirstSolution);

@@ -11,7 +11,7 @@
 #include "gridnav/log_odds_grid.hpp"
 #include "gridnav/memory_budget.hpp"
 #include "gridnav/occupancy_grid.hpp"
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 #include "gridnav/scan_insertion.hpp"
 
 using namespace gridnav;
@@ -103,17 +103,17 @@ TEST_CASE("a planner whose iteration budget alone could outgrow the limit is ref
     PlannerOptions o;
     o.max_iterations = 1'000'000'000;
     o.time_limit_s = std::numeric_limits<double>::infinity();
-    CHECK_THROWS_WITH_AS(RrtPlanner(grid, o), doctest::Contains("RrtPlanner: a tree of max_iterations + 1 = 1000000001 vertices needs"),
+    CHECK_THROWS_WITH_AS(Planner(grid, o), doctest::Contains("RrtPlanner: a tree of max_iterations + 1 = 1000000001 vertices needs"),
                          MemoryLimitError);
     o.planner = PlannerType::AnyAngle;  // no tree
-    CHECK_NOTHROW(RrtPlanner(grid, o));
+    CHECK_NOTHROW(Planner(grid, o));
     o.planner = PlannerType::Rrt;
     o.max_iterations = 10'000;
-    CHECK_NOTHROW(RrtPlanner(grid, o));
+    CHECK_NOTHROW(Planner(grid, o));
     // A time limit may end the run first: the budget is then no reason to refuse the planner.
     o.max_iterations = 1'000'000'000'000;
     o.time_limit_s = 0.01;
-    CHECK_NOTHROW(RrtPlanner(grid, o));
+    CHECK_NOTHROW(Planner(grid, o));
 }
 
 TEST_CASE("a tree that outgrows the limit while the clock runs is refused before it grows") {
@@ -125,7 +125,7 @@ TEST_CASE("a tree that outgrows the limit while the clock runs is refused before
     o.max_iterations = 100'000;
     o.time_limit_s = 600.0;
     o.step = 2.0;
-    const RrtPlanner planner(grid, o);
+    const Planner planner(grid, o);
     CHECK_THROWS_WITH_AS(planner.plan(Vector2(1.5, 1.5), Vector2(98.5, 98.5)),
                          doctest::Contains("RrtPlanner.plan: growing a tree of 512 vertices needs"), MemoryLimitError);
 }

@@ -20,7 +20,7 @@
 #include "canonical_world.hpp"
 #include "gridnav/movingai.hpp"
 #include "gridnav/ompl_exact_checks.hpp"
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 #include "gridnav/segment_check.hpp"
 
 using namespace gridnav;
@@ -173,7 +173,7 @@ TEST_CASE("OMPL's RRT on gridnav's exact checks solves the problems gridnav's RR
                 const ob::ProblemDefinitionPtr pdef = ompl_exact::make_problem(si, p.grid, p.start, p.goal, p.goal_radius);
                 planner->setProblemDefinition(pdef);
                 planner->setup();
-                REQUIRE(planner->solve(after_iterations(o.max_iterations)) == ob::PlannerStatus::EXACT_SOLUTION);
+                REQUIRE(planner->solve(after_iterations(*o.max_iterations)) == ob::PlannerStatus::EXACT_SOLUTION);
                 check_path(p, ompl_exact::solution_points(*pdef->getSolutionPath()->as<og::PathGeometric>(), p.goal));
             }
         }

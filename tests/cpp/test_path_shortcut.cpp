@@ -5,7 +5,7 @@
 #include <random>
 
 #include "gridnav/path_shortcut.hpp"
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 #include "gridnav/segment_check.hpp"
 #include "gridnav/traversal.hpp"
 #include "planning_checks.hpp"
@@ -83,19 +83,18 @@ TEST_CASE("the planners' shortcut: never longer, always free, reported apart, th
             CAPTURE(seed);
             PlannerOptions o = test::options(type, seed, 1500);
             const PlannerResult plain = plan(world, kStart, kGoal, o);
-            CHECK(plain.shortcut_time_s == 0.0);
-            CHECK(plain.path_before_shortcut == plain.path);
-            CHECK(plain.length_before_shortcut == plain.path_length);
+            CHECK_FALSE(plain.shortcut.has_value());  // no shortcut, no report of one
             o.shortcut = true;
             const PlannerResult cut = plan(world, kStart, kGoal, o);
             test::check_solution(world, cut, kStart, kGoal);
-            CHECK(cut.path_before_shortcut == plain.path);
-            CHECK(cut.length_before_shortcut == plain.path_length);
+            REQUIRE(cut.shortcut.has_value());
+            CHECK(cut.shortcut->path_before == plain.path);
+            CHECK(cut.shortcut->length_before == plain.path_length);
             CHECK(cut.path_length <= plain.path_length);
             CHECK(cut.path_length >= 617.4914852);  // never below the optimum
-            CHECK(cut.shortcut_time_s > 0.0);
-            CHECK(cut.improvements.size() == plain.improvements.size());
-            CHECK(cut.nodes == plain.nodes);  // the tree is the planner's alone
+            CHECK(cut.shortcut->time_s > 0.0);
+            CHECK(test::improvements(cut).size() == test::improvements(plain).size());
+            CHECK(test::same_arrays(cut.tree, plain.tree));  // the tree is the planner's alone
             for (Eigen::Index i = 1; i < cut.path.rows(); ++i) {
                 CHECK_FALSE(segment_enters_occupied(world, cut.path.row(i - 1).transpose(), cut.path.row(i).transpose()));
             }

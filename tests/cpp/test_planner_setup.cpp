@@ -3,11 +3,12 @@
 #include <doctest/doctest.h>
 
 #include <random>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "gridnav/free_cell_sampler.hpp"
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 #include "planning_checks.hpp"
 
 using namespace gridnav;
@@ -47,17 +48,17 @@ TEST_CASE("FreeCellSampler finds the k-th free cell as a list of the free cells 
 TEST_CASE("without a robot radius the planner reads the caller's grid; with one it keeps its own copy") {
     const OccupancyGrid world = test::canonical_world();
     PlannerOptions o = test::options(PlannerType::Rrt, 1);
-    const RrtPlanner direct(world, o);
+    const Planner direct(world, o);
     CHECK(&direct.planning_grid() == &world);
     o.robot_radius = 3.0;
-    RrtPlanner inflated(world, o);
+    Planner inflated(world, o);
     CHECK(&inflated.planning_grid() != &world);
     CHECK(inflated.planning_grid().occupied_count() > world.occupied_count());
-    // Its copy lives as long as the planner, wherever the planner moves.
-    const PlannerResult before = inflated.plan(kStart, kGoal);
-    const RrtPlanner moved(std::move(inflated));
-    CHECK(test::same_tree(before, moved.plan(kStart, kGoal)));
-    CHECK(moved.setup_s() > direct.setup_s());  // the inflation is the set-up's main cost
+    // Its parts point into its own members, so it can be neither copied nor moved (the bindings keep
+    // it on the heap); the same query twice gives the same tree.
+    static_assert(!std::is_copy_constructible_v<Planner> && !std::is_move_constructible_v<Planner>);
+    CHECK(test::same_tree(inflated.plan(kStart, kGoal), inflated.plan(kStart, kGoal)));
+    CHECK(inflated.setup_s() > direct.setup_s());  // the inflation is the set-up's main cost
 }
 
 TEST_CASE("RRT and RRT* grow the trees they grew before the free cells were counted instead of listed") {
@@ -85,10 +86,10 @@ TEST_CASE("RRT and RRT* grow the trees they grew before the free cells were coun
         CAPTURE(g.seed);
         const PlannerResult r = plan(world, kStart, kGoal, test::options(g.type, g.seed, 2000));
         CHECK(r.path_length == doctest::Approx(g.length).epsilon(1e-13));
-        CHECK(r.nodes.rows() == g.nodes);
+        CHECK(r.tree->nodes.rows() == g.nodes);
         CHECK(r.first_solution_iteration == g.first);
         double sum = 0.0;
-        for (const double c : r.costs) sum += c;
+        for (const double c : r.tree->costs) sum += c;
         CHECK(sum == doctest::Approx(g.cost_sum).epsilon(1e-13));
     }
 }

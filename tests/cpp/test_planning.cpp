@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "canonical_world.hpp"
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 #include "gridnav/segment_check.hpp"
 #include "gridnav/traversal.hpp"
 #include "planning_checks.hpp"
@@ -68,7 +68,7 @@ TEST_CASE("RRT solves the canonical problem and the same seed gives the same tre
         const PlannerResult b = plan(world, kStart, kGoal, o);
         check_solution(world, a, kStart, kGoal);
         CHECK(same_tree(a, b));
-        CHECK(a.improvements.size() == b.improvements.size());
+        CHECK(test::improvements(a).size() == test::improvements(b).size());
         PlannerOptions other = o;
         other.seed = 43;
         const PlannerResult c = plan(world, kStart, kGoal, other);
@@ -89,7 +89,7 @@ TEST_CASE("GNAT and the linear scan give identical trees") {
             const PlannerResult linear = plan(world, kStart, kGoal, o);
             o.nearest = NearestNeighborsType::Gnat;
             const PlannerResult gnat = plan(world, kStart, kGoal, o);
-            REQUIRE(linear.nodes.rows() > 500);  // well past the scan
+            REQUIRE(linear.tree->nodes.rows() > 500);  // well past the scan
             CHECK(same_tree(linear, gnat));
         }
     }
@@ -108,26 +108,26 @@ TEST_CASE("RRT stops at the first solution unless asked to keep running; RRT* im
     check_solution(world, first, kStart, kGoal);
     CHECK(first.stop_reason == StopReason::FirstSolution);
     CHECK(first.iterations == first.first_solution_iteration);
-    CHECK(first.improvements.size() == 1);
-    CHECK(first.improvements[0].length == first.path_length);
+    CHECK(test::improvements(first).size() == 1);
+    CHECK(test::improvements(first)[0].length == first.path_length);
 
     o = options(PlannerType::RrtStar, 7, 6000);
     const PlannerResult star = plan(world, kStart, kGoal, o);
     check_solution(world, star, kStart, kGoal);
     CHECK(star.stop_reason == StopReason::IterationBudget);
     CHECK(star.iterations == 6000);
-    REQUIRE(star.improvements.size() >= 2);
-    for (std::size_t i = 1; i < star.improvements.size(); ++i) {
-        CHECK(star.improvements[i].length < star.improvements[i - 1].length);
-        CHECK(star.improvements[i].iteration > star.improvements[i - 1].iteration);
+    REQUIRE(test::improvements(star).size() >= 2);
+    for (std::size_t i = 1; i < test::improvements(star).size(); ++i) {
+        CHECK(test::improvements(star)[i].length < test::improvements(star)[i - 1].length);
+        CHECK(test::improvements(star)[i].iteration > test::improvements(star)[i - 1].iteration);
     }
-    CHECK(star.improvements.back().length == doctest::Approx(star.path_length).epsilon(1e-12));
+    CHECK(test::improvements(star).back().length == doctest::Approx(star.path_length).epsilon(1e-12));
     CHECK(star.path_length < first.path_length);
     // Every vertex's cost is its parent's plus the edge: rewiring kept the costs up to date.
-    for (std::size_t i = 1; i < star.parents.size(); ++i) {
-        const std::size_t p = static_cast<std::size_t>(star.parents[i]);
-        const double edge = distance(star.nodes.row(i).transpose(), star.nodes.row(p).transpose());
-        REQUIRE(star.costs[i] == doctest::Approx(star.costs[p] + edge).epsilon(1e-12));
+    for (std::size_t i = 1; i < star.tree->parents.size(); ++i) {
+        const std::size_t p = static_cast<std::size_t>(star.tree->parents[i]);
+        const double edge = distance(star.tree->nodes.row(i).transpose(), star.tree->nodes.row(p).transpose());
+        REQUIRE(star.tree->costs[i] == doctest::Approx(star.tree->costs[p] + edge).epsilon(1e-12));
     }
 }
 
@@ -141,7 +141,7 @@ TEST_CASE("an enclosed goal gives no path within the budget") {
         CHECK(r.path.rows() == 0);
         CHECK(std::isnan(r.path_length));
         CHECK(std::isnan(r.time_to_first_solution_s));
-        CHECK(r.improvements.empty());
+        CHECK(test::improvements(r).empty());
     }
     // The clock ends a run whose iteration budget would take far too long.
     PlannerOptions o = options(PlannerType::Rrt, 3, 1000000000000LL);
@@ -172,7 +172,7 @@ TEST_CASE("invalid starts and goals are statuses, bad options throw") {
     auto bad = [&](auto change) {
         PlannerOptions b = o;
         change(b);
-        CHECK_THROWS_AS(RrtPlanner(world, b), std::invalid_argument);
+        CHECK_THROWS_AS(Planner(world, b), std::invalid_argument);
     };
     bad([](PlannerOptions& b) { b.step = 0.0; });
     bad([](PlannerOptions& b) { b.step = -1.0; });
@@ -218,7 +218,7 @@ TEST_CASE("validate names the option as Python spells it and the value as %g doe
     // An explicit gamma is used as given; unset is the free-area default.
     PlannerOptions o = options(PlannerType::RrtStar, 1);
     o.gamma = 123.5;
-    CHECK(RrtPlanner(world, o).gamma() == 123.5);
+    CHECK(Planner(world, o).gamma() == 123.5);
 }
 
 TEST_CASE("one name table per option: parsing, naming and the list of canonical names agree") {
@@ -239,11 +239,11 @@ TEST_CASE("one name table per option: parsing, naming and the list of canonical 
                          std::invalid_argument);
     CHECK_THROWS_WITH_AS(nearest_neighbors_from_name("kd"), "nearest must be 'gnat', 'sqrt-approx' or 'linear', got 'kd'",
                          std::invalid_argument);
-    CHECK(default_keep_running(PlannerType::RrtStar));
-    CHECK(default_keep_running(PlannerType::InformedRrtStar));
-    CHECK_FALSE(default_keep_running(PlannerType::Rrt));
-    CHECK_FALSE(default_keep_running(PlannerType::RrtConnect));
-    CHECK_FALSE(default_keep_running(PlannerType::AnyAngle));
+    CHECK(planner_info(PlannerType::RrtStar).anytime);
+    CHECK(planner_info(PlannerType::InformedRrtStar).anytime);
+    CHECK_FALSE(planner_info(PlannerType::Rrt).anytime);
+    CHECK_FALSE(planner_info(PlannerType::RrtConnect).anytime);
+    CHECK_FALSE(planner_info(PlannerType::AnyAngle).anytime);
 }
 
 TEST_CASE("endpoint_problem says why a point cannot end a path, and the planner's message adds the radius") {
@@ -273,7 +273,7 @@ TEST_CASE("a goal within the goal radius of the start is solved before the first
 
 TEST_CASE("the RRT* radius: Karaman & Frazzoli's gamma, capped by the step") {
     const OccupancyGrid world = test::canonical_world();  // the planner keeps a reference to it
-    const RrtPlanner p(world, options(PlannerType::RrtStar, 1));
+    const Planner p(world, options(PlannerType::RrtStar, 1));
     const double free_area = 1000.0 * 1000.0 - 251.0 * 251.0;
     CHECK(p.free_area() == free_area);
     CHECK(p.gamma() == doctest::Approx(1.1 * std::sqrt(6.0 * free_area / 3.14159265358979323846)).epsilon(1e-15));

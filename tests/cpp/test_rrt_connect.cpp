@@ -2,7 +2,7 @@
 // travels them, GNAT equal to the linear oracle, and the options it does not use.
 #include <doctest/doctest.h>
 
-#include "gridnav/rrt_planner.hpp"
+#include "gridnav/planner.hpp"
 #include "gridnav/segment_check.hpp"
 #include "planning_checks.hpp"
 
@@ -41,17 +41,17 @@ TEST_CASE("RRT-Connect solves the canonical problem with a start tree and a goal
         test::check_solution(world, r, kStart, kGoal);
         CHECK(r.stop_reason == StopReason::FirstSolution);
         CHECK(r.iterations == r.first_solution_iteration);
-        CHECK(r.improvements.size() == 1);
-        CHECK(r.improvements[0].length == doctest::Approx(r.path_length).epsilon(1e-12));
-        CHECK(std::isnan(r.gamma));
-        REQUIRE(r.goal_nodes.rows() >= 1);
-        CHECK(Vector2(r.nodes.row(0).transpose()) == kStart);
-        CHECK(Vector2(r.goal_nodes.row(0).transpose()) == kGoal);
-        check_tree(world, r.nodes, r.parents, r.costs, false);
-        check_tree(world, r.goal_nodes, r.goal_parents, r.goal_costs, true);
+        CHECK(test::improvements(r).size() == 1);
+        CHECK(test::improvements(r)[0].length == doctest::Approx(r.path_length).epsilon(1e-12));
+        CHECK_FALSE(r.gamma.has_value());
+        REQUIRE(r.goal_tree->nodes.rows() >= 1);
+        CHECK(Vector2(r.tree->nodes.row(0).transpose()) == kStart);
+        CHECK(Vector2(r.goal_tree->nodes.row(0).transpose()) == kGoal);
+        check_tree(world, r.tree->nodes, r.tree->parents, r.tree->costs, false);
+        check_tree(world, r.goal_tree->nodes, r.goal_tree->parents, r.goal_tree->costs, true);
         // The path is made of tree vertices, the junction once: the start tree's path to it, then the
         // goal tree's from it; every edge at most a step.
-        CHECK(r.path.rows() <= r.nodes.rows() + r.goal_nodes.rows() - 1);
+        CHECK(r.path.rows() <= r.tree->nodes.rows() + r.goal_tree->nodes.rows() - 1);
         for (Eigen::Index i = 1; i < r.path.rows(); ++i) {
             CHECK((r.path.row(i) - r.path.row(i - 1)).norm() <= 25.0 * (1 + 1e-12));
             CHECK(r.path.row(i) != r.path.row(i - 1));
@@ -83,10 +83,10 @@ TEST_CASE("RRT-Connect keeps connecting when it keeps running, and each connecti
     const PlannerResult r = plan(world, kStart, kGoal, o);
     test::check_solution(world, r, kStart, kGoal);
     CHECK(r.iterations == 4000);
-    REQUIRE(r.improvements.size() >= 2);
+    REQUIRE(test::improvements(r).size() >= 2);
     const PlannerResult first = plan(world, kStart, kGoal, test::options(PlannerType::RrtConnect, 2, 4000));
-    CHECK(r.improvements[0].length == first.path_length);
-    CHECK(r.improvements[0].iteration == first.first_solution_iteration);
+    CHECK(test::improvements(r)[0].length == first.path_length);
+    CHECK(test::improvements(r)[0].iteration == first.first_solution_iteration);
     CHECK(r.path_length < first.path_length);
 }
 

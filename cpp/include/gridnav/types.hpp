@@ -13,6 +13,8 @@ using OccupancyMatrix = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynam
 // N points in the plane, one per row: (N, 2), world units.
 using Points2 = Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>;
 using Vector2 = Eigen::Vector2d;
+// N states of a state space, one per row: (N, D), D the space's dimension (2 for a point: x, y).
+using StateRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // A cell index: ix is the column, iy the row.
 struct Cell {

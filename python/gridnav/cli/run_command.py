@@ -8,15 +8,15 @@ import argparse
 from gridnav.cli.common import add_common, add_schema_options, option_name, say, scenario_from
 from gridnav.cli.map_command import map_scenario
 from gridnav.cli.plan_command import plan_scenario
-from gridnav.config import MappingConfig
+from gridnav.config import SAMPLING_PLANNERS, MappingConfig
 from gridnav.sources.world import check_scenario
 
 RUN_OPTIONS = ("extra_pose",)
-# The assignment's planners first, RRT as in its pseudo-code and RRT* continuing to improve (their
-# files are the canonical outputs and stay as they were), then the fastest to a first solution
-# (RRT-Connect) and the best anytime planner (Informed RRT*). The exact any-angle optimum is not a
-# planner here: it is the reference line of the convergence plots, and its length is printed.
-RUN_PLANNERS = ("rrt", "rrt-star", "rrt-connect", "informed-rrt-star")
+# Every sampling planner of the registry, in its order: the assignment's first, RRT as in its
+# pseudo-code and RRT* continuing to improve (their files are the canonical outputs and stay as they
+# were), then RRT-Connect and Informed RRT*. The exact any-angle optimum is not a planner here: it is
+# the reference line of the convergence plots, and its length is printed.
+RUN_PLANNERS = SAMPLING_PLANNERS
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -1,5 +1,6 @@
 """Configuration: the schema of scenarios and planner settings, with one set of defaults shared by
-the Python API, the CLI and scenario files. Pure data: this layer does not import the core."""
+the Python API, the CLI and scenario files. Pure data; of the core it reads only the planner registry
+and the planner defaults (planners.py)."""
 
 from gridnav.config.carmen import CarmenMappingConfig
 from gridnav.config.choices import (
@@ -12,6 +13,7 @@ from gridnav.config.choices import (
 )
 from gridnav.config.errors import ConfigError
 from gridnav.config.planner_settings import PlannerSettings, planner_settings
+from gridnav.config.planners import SAMPLING_PLANNERS, PlannerInfo, planner_info
 from gridnav.config.scenario import (
     MappingConfig,
     PlanningConfig,
@@ -33,10 +35,12 @@ __all__ = [
     "PLANNERS",
     "PLANNER_TITLES",
     "PLAN_ON",
+    "PlannerInfo",
     "PlannerSettings",
     "PlanningConfig",
     "Pose",
     "Rectangle",
+    "SAMPLING_PLANNERS",
     "Scenario",
     "SensorConfig",
     "SensorModelConfig",
@@ -44,5 +48,6 @@ __all__ = [
     "WorldConfig",
     "load_scenario",
     "parse_scenario",
+    "planner_info",
     "planner_settings",
 ]

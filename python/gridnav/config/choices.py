@@ -2,24 +2,26 @@
 policies of planning on a map. Each is a literal type (for the schema) and the tuple of its values
 (for the CLI's choice lists and for messages).
 
-The C++ core has its own tables of these names, the ones it parses; the tests check that both agree.
+The planners' names are the core's registry's (planners.py); the C++ core parses the other names with
+tables of its own, and the tests check that both agree.
 """
 
 from __future__ import annotations
 
 from typing import Literal, get_args
 
-PlannerName = Literal["rrt", "rrt-star", "rrt-connect", "informed-rrt-star", "any-angle"]
+from gridnav.config.planners import PLANNER_TITLES, PLANNERS
+
+PlannerName = Literal[PLANNERS]  # type: ignore[valid-type]  # the registry's names
 NearestNeighborsName = Literal["gnat", "sqrt-approx", "linear"]
 InsertModeName = Literal["per-scan", "per-beam"]
 PlanOn = Literal["world", "map"]
 UnknownPolicy = Literal["free", "occupied"]
 
-PLANNERS: tuple[str, ...] = get_args(PlannerName)
 NEAREST_NEIGHBORS: tuple[str, ...] = get_args(NearestNeighborsName)
 INSERT_MODES: tuple[str, ...] = get_args(InsertModeName)
 PLAN_ON: tuple[str, ...] = get_args(PlanOn)
 UNKNOWN_POLICIES: tuple[str, ...] = get_args(UnknownPolicy)
 
-PLANNER_TITLES = {"rrt": "RRT", "rrt-star": "RRT*", "rrt-connect": "RRT-Connect",
-                  "informed-rrt-star": "Informed RRT*", "any-angle": "any-angle optimum"}
+__all__ = ["INSERT_MODES", "NEAREST_NEIGHBORS", "PLANNERS", "PLANNER_TITLES", "PLAN_ON", "UNKNOWN_POLICIES",
+           "InsertModeName", "NearestNeighborsName", "PlanOn", "PlannerName", "UnknownPolicy"]

@@ -26,12 +26,11 @@ from pathlib import Path
 from typing import Any
 
 from gridnav import __version__
-from gridnav.config import PLANNER_TITLES
+from gridnav.config import PLANNER_TITLES, planner_info
 from gridnav.io.atomic import atomic_write
 from gridnav.io.ompl_benchmark_log import (STATUS_EXACT_SOLUTION, STATUS_TIMEOUT, BenchmarkExperiment,
                                            BenchmarkPlanner, write_ompl_benchmark_log)
 from gridnav.pipelines.movingai_runs import MovingAISweepResult
-from gridnav.pipelines.planning import ANYTIME_PLANNERS
 
 CSV_COLUMNS = ("map", "query", "bucket", "planner", "seed", "success", "path_length", "octile_optimum",
                "any_angle_optimum", "length_over_octile", "length_over_any_angle", "time_to_first_solution_s",
@@ -147,7 +146,7 @@ def ompl_experiment(result: MovingAISweepResult, query: int, started: str) -> Be
             }
             values.append([by_name[name] for name, _ in RUN_PROPERTIES])
         p = BenchmarkPlanner(f"gridnav_{planner}", common, RUN_PROPERTIES, values)
-        if planner in ANYTIME_PLANNERS:
+        if planner_info(planner).anytime:
             p.progress_properties = PROGRESS_PROPERTIES
             p.progress = [[[cost, int(iteration), t] for iteration, t, cost in r["improvements"]] for r in mine]
         planners.append(p)

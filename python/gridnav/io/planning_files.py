@@ -12,11 +12,10 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
-from gridnav.config import PLANNER_TITLES
+from gridnav.config import PLANNER_TITLES, planner_info
 from gridnav.io.atomic import atomic_write
 from gridnav.io.mapping_files import save_figure
-from gridnav.pipelines.planning import (ANYTIME_PLANNERS, GOAL_RADIUS_PLANNERS, TREELESS_PLANNERS, PlanningRun,
-                                       reported_gamma)
+from gridnav.pipelines.planning import PlanningRun
 from gridnav.viz.plan_figures import convergence_figure, plan_figure
 
 # The planners whose plan.json is one of the canonical outputs (`gridnav run`'s plan_rrt.json and
@@ -65,13 +64,13 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
         "path": r.path.tolist(),
         "path_length": _number(r.path_length),
         "iterations": int(r.iterations),
-        "tree_size": int(r.tree_size),
+        "tree_size": 0 if r.tree is None else int(r.tree.size),
     }
-    if s.planner == "rrt-connect":
-        summary["goal_tree_size"] = len(r.goal_nodes)
+    if r.goal_tree is not None:
+        summary["goal_tree_size"] = int(r.goal_tree.size)
     if s.shortcut:
-        summary["length_before_shortcut"] = _number(r.length_before_shortcut)
-        summary["path_before_shortcut"] = r.path_before_shortcut.tolist()
+        summary["length_before_shortcut"] = _number(r.shortcut.length_before if r.shortcut else r.path_length)
+        summary["path_before_shortcut"] = (r.shortcut.path_before if r.shortcut else r.path).tolist()
     summary |= {
         "time_to_first_solution_s": _number(r.time_to_first_solution_s),
         "first_solution_iteration": int(r.first_solution_iteration) if r.solved else None,
@@ -80,10 +79,10 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
     if reports_setup(run):
         summary["setup_s"] = float(r.setup_s)
     if s.shortcut:
-        summary["shortcut_time_s"] = float(r.shortcut_time_s)
+        summary["shortcut_time_s"] = float(r.shortcut.time_s) if r.shortcut else 0.0
     summary |= {
         "stop_reason": r.stop_reason,
-        "improvements": [{"iteration": int(i), "time_s": float(t), "length": float(n)} for i, t, n in r.improvements],
+        "improvements": [{"iteration": int(i), "time_s": float(t), "length": float(n)} for i, t, n in _convergence(r)],
         "start": list(s.start),
         "goal": list(s.goal),
         "goal_radius": s.goal_radius,
@@ -94,7 +93,7 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
         "keep_running": run.keep_running,
         "nearest": s.nearest,
         # From the result rather than run.gamma, so that every pipeline's run reports it alike.
-        "gamma": _number(reported_gamma(s.planner, r)),
+        "gamma": _number(r.gamma),
         "robot_radius": s.robot_radius,
         "on": s.on,
     }
@@ -109,6 +108,14 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
         summary["map"] = run.map_file
         summary["frame"] = run.frame
     return summary
+
+
+def _convergence(r) -> np.ndarray:
+    """The run's (iteration, time_s, length) rows: its convergence, or for an exact search its one
+    solution at iteration 0."""
+    if r.convergence is not None:
+        return r.convergence
+    return np.array([[0.0, r.time_to_first_solution_s, r.path_length]]) if r.solved else np.zeros((0, 3))
 
 
 def reports_setup(run: PlanningRun) -> bool:
@@ -128,6 +135,7 @@ def plan_title(run: PlanningRun) -> str:
     the outcome, then what the planner did, in the terms it has (two trees for RRT-Connect, corners
     and no tree for the exact optimum)."""
     r, s = run.result, run.spec
+    info = planner_info(s.planner)
     name = PLANNER_TITLES[s.planner]
     name = name[:1].upper() + name[1:]  # it begins the title: "Any-angle optimum"
     where = "the ground truth" if s.on == "world" else f"the mapped grid, unknown = {s.unknown}"
@@ -137,19 +145,19 @@ def plan_title(run: PlanningRun) -> str:
     if r.solved:
         outcome = f"path {r.path_length:.2f}{unit} long"
         if s.shortcut:
-            outcome += f" after the shortcut ({r.length_before_shortcut:.2f}{unit} before)"
+            outcome += f" after the shortcut ({r.shortcut.length_before:.2f}{unit} before)"
         if run.unknown_length is not None:
             outcome += f", {run.unknown_length:.2f}{unit} of it through unknown cells"
     else:
-        outcome = "no path within the budget" if s.planner not in TREELESS_PLANNERS else "no path"
-    if s.planner in TREELESS_PLANNERS:
+        outcome = "no path within the budget" if info.samples else "no path"
+    if not info.samples:
         bends = f"{len(r.path) - 2} corners" if r.solved else "no corners"
         stats = f"the exact shortest path for a point robot: {bends}, no tree"
-    elif s.planner == "rrt-connect":  # no goal bias: the goal tree grows towards the start tree instead
-        stats = (f"{r.tree_size} + {len(r.goal_nodes)} vertices (start + goal tree), {r.iterations} iterations, "
+    elif info.two_trees:  # no goal bias: the goal tree grows towards the start tree instead
+        stats = (f"{r.tree.size} + {r.goal_tree.size} vertices (start + goal tree), {r.iterations} iterations, "
                  f"step {s.step:g}{unit}, seed {s.seed}")
     else:
-        stats = (f"{r.tree_size} vertices, {r.iterations} iterations, step {s.step:g}{unit}, "
+        stats = (f"{r.tree.size} vertices, {r.iterations} iterations, step {s.step:g}{unit}, "
                  f"goal bias {s.goal_bias:g}, seed {s.seed}")
     if run.unknown_length is not None or s.shortcut:  # too long for one line with the planner's name
         return f"{name} on {where}\n{outcome}\n{stats}"
@@ -161,17 +169,20 @@ def run_figure(run: PlanningRun, outlines: np.ndarray | None = None) -> Figure:
     path (with the shortcut, the planner's own path dashed under it; for the exact optimum, the
     corners it bends at), start, goal and, for the planners that use one, the goal radius."""
     r, s = run.result, run.spec
+    info = planner_info(s.planner)
     metric = length_unit(run) == "m"
+    no_tree = np.zeros((0, 2)), np.zeros(0, dtype=np.int64)
+    nodes, parents = no_tree if r.tree is None else (r.tree.nodes, r.tree.parents)
     return plan_figure(
-        run.occupied, run.geometry, r.nodes, r.parents, r.path, s.start, s.goal,
-        s.goal_radius if s.planner in GOAL_RADIUS_PLANNERS else 0.0, plan_title(run),
+        run.occupied, run.geometry, nodes, parents, r.path, s.start, s.goal,
+        s.goal_radius if info.uses("goal_radius") else 0.0, plan_title(run),
         inflated=run.inflated if s.robot_radius > 0 else None, outlines=outlines, log_odds=run.log_odds,
         y_up=metric, unit="m" if metric else "",
-        goal_nodes=r.goal_nodes if s.planner == "rrt-connect" else None,
-        goal_parents=r.goal_parents if s.planner == "rrt-connect" else None,
-        path_before_shortcut=r.path_before_shortcut if s.shortcut else None,
-        corners=s.planner in TREELESS_PLANNERS,
-        path_name="exact shortest path" if s.planner in TREELESS_PLANNERS and not s.shortcut else "path")
+        goal_nodes=None if r.goal_tree is None else r.goal_tree.nodes,
+        goal_parents=None if r.goal_tree is None else r.goal_tree.parents,
+        path_before_shortcut=None if r.shortcut is None else r.shortcut.path_before,
+        corners=not info.samples,
+        path_name="exact shortest path" if not info.samples and not s.shortcut else "path")
 
 
 def write_planning_files(run: PlanningRun, out_dir: Path, stem: str = "plan", optimum: float | None = None,
@@ -194,10 +205,10 @@ def write_planning_files(run: PlanningRun, out_dir: Path, stem: str = "plan", op
     written.append(path)
     if progress is not None:
         progress(f"wrote {path.name}")
-    if s.planner in ANYTIME_PLANNERS:
+    if planner_info(s.planner).anytime:
         path = out_dir / f"{stem}_convergence.png"
         title = f"{PLANNER_TITLES[s.planner]}: best path length, seed {s.seed}"
-        save_figure(convergence_figure(r.improvements, r.iterations, r.elapsed_s, optimum, title, length_unit(run)),
+        save_figure(convergence_figure(r.convergence, r.iterations, r.elapsed_s, optimum, title, length_unit(run)),
                     path)
         written.append(path)
         if progress is not None:

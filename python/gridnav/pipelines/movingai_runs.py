@@ -34,7 +34,8 @@ import numpy as np
 from gridnav import _core
 from gridnav.config.movingai_sweep import MovingAISweep
 from gridnav.pipelines.map_planning import scaled_distances
-from gridnav.pipelines.planning import ANYTIME_PLANNERS, RrtPlanner, shortest_path
+from gridnav.config import planner_info
+from gridnav.pipelines.planning import RrtPlanner, shortest_path, tree_vertices
 from gridnav.pipelines.sweep_engine import CrashOnce, Progress, SweepOutcome, SweepTask, run_sweep
 from gridnav.sources.world import check_point_free
 
@@ -131,8 +132,10 @@ def sweep_tasks(map_file: Path, grid: _core.OccupancyGrid, queries: list[MovingA
             for seed in sweep.seed_list:
                 settings = sweep.planner_settings(planner, seed, scaled).model_dump()
                 # The anytime planners draw their whole sample budget; the others stop at their first
-                # solution, a small part of it.
-                cost = settings["max_iterations"] * (1.0 if planner in ANYTIME_PLANNERS else 0.05)
+                # solution, a small part of it. Without an iteration budget, the time limit's worth of
+                # samples at about 10^5 a second.
+                budget = settings["max_iterations"] or settings["time_limit"] * 1e5
+                cost = budget * (1.0 if planner_info(planner).anytime else 0.05)
                 tasks.append(SweepTask(run_key(name, q.index, planner, seed), run_query,
                                        RunTask(str(map_file), q, settings), _fingerprint(name, q, settings), cost))
     return tasks
@@ -164,10 +167,10 @@ def run_query(task: RunTask) -> dict[str, Any]:
         "octile_optimum": q.octile_optimum,
         "time_to_first_solution_s": float(result.time_to_first_solution_s) if result.solved else None,
         "final_time_s": float(result.elapsed_s),
-        "iterations": int(result.iterations), "tree_size": int(result.tree_size) + len(result.goal_nodes),
+        "iterations": int(result.iterations), "tree_size": tree_vertices(result),
         "stop_reason": result.stop_reason,
         "settings": task.settings,
-        "improvements": result.improvements.tolist(),
+        "improvements": result.convergence.tolist(),
         "path": result.path.tolist(),
     }
 

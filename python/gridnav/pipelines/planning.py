@@ -10,26 +10,10 @@ from typing import Any
 import numpy as np
 
 from gridnav import _core
-from gridnav.config import PlannerSettings, PlanningConfig, Scenario, planner_settings
+from gridnav.config import PlannerSettings, PlanningConfig, Scenario, planner_info, planner_settings
 from gridnav.pipelines.unknown_length import unknown_length
 from gridnav.sources.sensor import new_log_odds_grid
 from gridnav.sources.world import build_world, check_point_free, check_scenario
-
-
-# What the planners use of the settings, for the files and the pictures (the core's RrtPlanner
-# docstring is the authority). RRT-Connect joins its goal tree, rooted at the goal point, exactly, and
-# the any-angle search ends at the goal: neither uses a goal radius.
-GOAL_RADIUS_PLANNERS = ("rrt", "rrt-star", "informed-rrt-star")
-# The planners with an RRT* neighbourhood radius; Informed RRT*'s shrinks with the informed set.
-GAMMA_PLANNERS = ("rrt-star", "informed-rrt-star")
-# The anytime planners: they keep improving after the first solution, and have a convergence plot.
-ANYTIME_PLANNERS = ("rrt-star", "informed-rrt-star")
-# The exact optimum: a path and no tree.
-TREELESS_PLANNERS = ("any-angle",)
-
-
-# The planners that sample the goal point with probability goal_bias.
-GOAL_BIAS_PLANNERS = ("rrt", "rrt-star", "informed-rrt-star")
 
 
 class PointlessSettingWarning(UserWarning):
@@ -37,15 +21,9 @@ class PointlessSettingWarning(UserWarning):
     path, or crawl. The run is not refused: such a setting can be a deliberate experiment."""
 
 
-def reported_gamma(planner: str, result: _core.PlannerResult) -> float | None:
-    """The RRT* radius constant a run ended with (Informed RRT*: the informed set's), None for the
-    planners without one."""
-    return float(result.gamma) if planner in GAMMA_PLANNERS else None
-
-
-class RrtPlanner(_core.RrtPlanner):
-    """The core's planners (RRT, RRT*, RRT-Connect, Informed RRT*, the any-angle optimum) on an
-    OccupancyGrid, with the defaults of PlannerSettings.
+class RrtPlanner(_core.Planner):
+    """The core's planners (the registry's: RRT, RRT*, RRT-Connect, Informed RRT*, the any-angle
+    optimum) on an OccupancyGrid, with the defaults of PlannerSettings.
 
     Options (keywords): planner, nearest, step, goal_bias, goal_radius, max_iterations, time_limit,
     keep_running, gamma, robot_radius, seed, shortcut (see ``gridnav.PlannerSettings``). An unknown
@@ -59,7 +37,7 @@ class RrtPlanner(_core.RrtPlanner):
         super().__init__(grid, **settings.core_options())
         self._grid, self._settings = grid, settings
         resolution = grid.geometry.resolution
-        if settings.planner not in TREELESS_PLANNERS and settings.step < resolution:
+        if planner_info(settings.planner).uses("step") and settings.step < resolution:
             warnings.warn(f"RrtPlanner: step {settings.step:g} is below the cell size {resolution:g}: each edge "
                           f"advances less than a cell, so the tree needs about {resolution / settings.step:.3g}x the "
                           f"samples of a step of one cell to cross the same distance", PointlessSettingWarning, stacklevel=2)
@@ -67,11 +45,16 @@ class RrtPlanner(_core.RrtPlanner):
     def plan(self, start, goal) -> _core.PlannerResult:
         """Plan from ``start`` to ``goal``; see the core's RrtPlanner.plan."""
         settings = self._settings
-        if settings.goal_bias == 1 and settings.planner in GOAL_BIAS_PLANNERS and _line_blocked(self._grid, start, goal):
+        if settings.goal_bias == 1 and planner_info(settings.planner).uses("goal_bias") and _line_blocked(self._grid, start, goal):
             warnings.warn(f"RrtPlanner: goal_bias 1 samples only the goal, and the straight line from {_point(start)} "
                           f"to {_point(goal)} is blocked: the tree can only grow toward the obstacle, so the run "
                           f"will end its budget without a path", PointlessSettingWarning, stacklevel=2)
         return super().plan(start, goal)
+
+
+def tree_vertices(result: _core.PlannerResult) -> int:
+    """The vertices of every tree the run grew (RRT-Connect: both); 0 for an exact search."""
+    return sum(t.size for t in (result.tree, result.goal_tree) if t is not None)
 
 
 def _line_blocked(grid: _core.OccupancyGrid, start, goal) -> bool:
@@ -109,7 +92,7 @@ class PlanningRun:
               radius of an occupied cell); equal to ``occupied`` without a robot radius.
     spec:     the settings used; keep_running and gamma as the planner resolved them (gamma is the
               one the run ended with, Informed RRT*'s from the informed set; None for the planners
-              without one, see GAMMA_PLANNERS).
+              that do not read it).
     Planning on a mapped grid (``spec.on == "map"``) also keeps:
     log_odds:       float32 (height, width), the mapped grid planned on (None on the world).
     unknown_length: the length of the path inside cells never observed (see unknown_length; None on
@@ -190,7 +173,7 @@ def planning_run(grid: _core.OccupancyGrid, planner: RrtPlanner, result: _core.P
         inflated=planner.planning_grid.cells.copy(),
         spec=spec,
         keep_running=planner.keep_running,
-        gamma=reported_gamma(spec.planner, result),
+        gamma=result.gamma,
         geometry=grid.geometry,
         log_odds=None if mapped is None else mapped.log_odds.copy(),
         unknown_length=None if mapped is None else unknown_length(mapped, result.path),
@@ -205,6 +188,6 @@ def shortest_path(grid: _core.OccupancyGrid, start, goal) -> tuple[float, np.nda
     return float(optimum.length), np.asarray(optimum.path).reshape(-1, 2)
 
 
-__all__ = ["ANYTIME_PLANNERS", "GAMMA_PLANNERS", "GOAL_RADIUS_PLANNERS", "PlannerSettings", "PlanningRun", "RrtPlanner",
-           "TREELESS_PLANNERS", "mapped_grid", "plan", "planning_grid", "reported_gamma", "run_planning",
+__all__ = ["PlannerSettings", "PlanningRun", "RrtPlanner",
+           "mapped_grid", "plan", "planning_grid", "run_planning", "tree_vertices",
            "shortest_path"]

@@ -8,9 +8,9 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from gridnav.config import PLANNER_TITLES
+from gridnav.config import PLANNER_TITLES, planner_info
 from gridnav.io.planning_files import run_figure
-from gridnav.pipelines.planning import plan, run_planning, shortest_path
+from gridnav.pipelines.planning import plan, run_planning, shortest_path, tree_vertices
 from gridnav.report.context import ReportContext
 from gridnav.report.tables import Table
 
@@ -61,14 +61,14 @@ def pictures(ctx: ReportContext) -> list[dict]:
     out = []
     for planner in PICTURED:  # three runs, each one picture
         changes = {"planner": planner}
-        if planner == "informed-rrt-star":
+        if planner_info(planner).anytime:  # it improves for the anytime budget
             changes["max_iterations"] = ctx.budgets.anytime_iterations
         scenario = _with(ctx, **changes)
         run = run_planning(scenario)
         r = run.result
         name = ctx.save(run_figure(run, outlines=ctx.canonical_run.obstacle_boxes), f"plan_{planner.replace('-', '_')}.png")
         out.append({"planner": PLANNER_TITLES[planner], "figure": name, "length": r.path_length,
-                    "samples": r.iterations, "vertices": r.tree_size + len(r.goal_nodes),
+                    "samples": r.iterations, "vertices": tree_vertices(r),
                     "first_ms": r.time_to_first_solution_s * 1e3, "elapsed_s": r.elapsed_s, "solved": r.solved})
     return out
 
@@ -89,7 +89,7 @@ def convergence(ctx: ReportContext, optimum: float) -> dict:
     for planner, colour in (("rrt-star", "tab:blue"), ("informed-rrt-star", "tab:green")):
         r = plan(ctx.world, spec.start, spec.goal, **_settings(ctx, planner=planner, max_iterations=10**8,
                                                                 time_limit=budget, seed=FIRST_SEED))
-        imp = np.asarray(r.improvements).reshape(-1, 3)
+        imp = np.asarray(r.convergence).reshape(-1, 3)
         t = np.append(imp[:, 1], r.elapsed_s)
         length = np.append(imp[:, 2], imp[-1, 2])
         ax.step(t * 1e3, length, where="post", color=colour, linewidth=1.5,
@@ -128,7 +128,7 @@ def over_seeds(ctx: ReportContext, optimum: float) -> dict:
                    "median time to the first solution (ms)", "median samples to the first solution (count)",
                    "median run time (ms)"])
     for planner in OVER_SEEDS:
-        anytime = planner in ("rrt-star", "informed-rrt-star")
+        anytime = planner_info(planner).anytime
         s = _runs(ctx, seeds, planner=planner, **({"max_iterations": 10**8, "time_limit": limit} if anytime else {}))
         label = PLANNER_TITLES[planner] + (f" ({limit:g} s)" if anytime else " (first solution)")
         table.add(label, 100 * s["success"], s["length"], 100 * (s["length"] / optimum - 1), s["first_ms"],
@@ -169,6 +169,6 @@ def nearest_neighbours(ctx: ReportContext) -> dict:
         r = plan(ctx.world, spec.start, spec.goal, **_settings(ctx, planner="rrt-star", nearest=name, max_iterations=n,
                                                                 time_limit=float("inf"), seed=FIRST_SEED))
         lengths[name] = r.path_length
-        table.add(name, r.elapsed_s, r.elapsed_s / r.iterations * 1e6, r.path_length, r.tree_size)
+        table.add(name, r.elapsed_s, r.elapsed_s / r.iterations * 1e6, r.path_length, r.tree.size)
     return {"nearest_table": table.markdown(), "nearest_iterations": n,
             "gnat_equals_linear": lengths["gnat"] == lengths["linear"]}

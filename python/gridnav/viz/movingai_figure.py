@@ -10,8 +10,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
 from gridnav import _core
-from gridnav.config import PLANNER_TITLES
-from gridnav.pipelines.planning import GOAL_RADIUS_PLANNERS
+from gridnav.config import PLANNER_TITLES, planner_info
 from gridnav.viz.plan_figures import plan_figure, plot_path
 
 OPTIMUM_COLOR = "tab:green"
@@ -29,11 +28,11 @@ def movingai_run_figure(grid: _core.OccupancyGrid, record: dict[str, Any], resul
              f"seed {record['seed']}: {outcome}\n.scen octile optimum {record['octile_optimum']:.2f}, "
              f"any-angle optimum {'-' if optimum is None else f'{optimum:.2f}'}; "
              f"{result.iterations} iterations, step {settings['step']:g}")
-    two_trees = planner == "rrt-connect"
-    fig = plan_figure(grid.cells, grid.geometry, result.nodes, result.parents, result.path, record["start"],
-                      record["goal"], settings["goal_radius"] if planner in GOAL_RADIUS_PLANNERS else 0.0, title,
-                      goal_nodes=result.goal_nodes if two_trees else None,
-                      goal_parents=result.goal_parents if two_trees else None)
+    goal_tree = result.goal_tree
+    fig = plan_figure(grid.cells, grid.geometry, result.tree.nodes, result.tree.parents, result.path, record["start"],
+                      record["goal"], settings["goal_radius"] if planner_info(planner).uses("goal_radius") else 0.0,
+                      title, goal_nodes=None if goal_tree is None else goal_tree.nodes,
+                      goal_parents=None if goal_tree is None else goal_tree.parents)
     ax = fig.axes[0]
     if optimum_path is not None and len(optimum_path):
         plot_path(ax, np.asarray(optimum_path, dtype=np.float64), OPTIMUM_COLOR, linewidth=1.8, linestyle="--",
