@@ -11,7 +11,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from gridnav.io.atomic import atomic_write  # noqa: E402
+from gridnav.formats.atomic import atomic_write  # noqa: E402
 
 
 def save_figure(fig: Any, path: Path, dpi: int) -> Path:

@@ -31,7 +31,7 @@ def main() -> int:
     import gridnav.cli  # noqa: F401  (what `gridnav carmen` imports before it starts: the same import time)
     from gridnav import _core
     from gridnav.config import CarmenMappingConfig
-    from gridnav.io.carmen import CarmenReport
+    from gridnav.formats.carmen import CarmenReport
     from gridnav.io.carmen_map_files import write_carmen_map_files
     from gridnav.pipelines.carmen_mapping import CarmenMap
     from gridnav.pipelines.mapping import map_scans

@@ -5,7 +5,7 @@ import stat
 
 import pytest
 
-from gridnav.io.atomic import atomic_write
+from gridnav.formats.atomic import atomic_write
 
 
 def test_replaces_in_one_step(tmp_path):

@@ -12,8 +12,8 @@ from PIL import Image
 import gridnav
 from gridnav.cli import main
 from gridnav.config import CarmenMappingConfig
-from gridnav.io.ros_map import read_ros_map
-from gridnav.io.saved_map import load_map
+from gridnav.formats.ros_map import read_ros_map
+from gridnav.formats.saved_map import load_map
 from gridnav.pipelines.carmen_mapping import map_carmen_log
 from gridnav.sources.carmen_scans import carmen_scans
 from gridnav.viz.probability_map import cells_box, probability_map_figure, scale_bar_length

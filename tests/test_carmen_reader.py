@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gridnav.io.carmen import CarmenReport, flaser_angles, read_carmen_log
+from gridnav.formats.carmen import CarmenReport, flaser_angles, read_carmen_log
 
 DATA = Path(__file__).resolve().parent.parent / "data" / "carmen"
 INTEL = DATA / "intel-corrected.log.gz"

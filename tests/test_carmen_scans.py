@@ -12,7 +12,7 @@ import gridnav
 from gridnav.config import CarmenMappingConfig, ConfigError
 from gridnav.config.carmen import OCTOMAP_SENSOR_MODEL
 from gridnav.config.planner_settings import validated
-from gridnav.io.carmen import read_carmen_log
+from gridnav.formats.carmen import read_carmen_log
 from gridnav.sources.carmen_scans import (
     carmen_scans,
     log_grid_geometry,

@@ -10,7 +10,7 @@ import pytest
 
 from gridnav.cli import main
 from gridnav.config import CarmenMappingConfig
-from gridnav.io.saved_map import load_saved_map
+from gridnav.formats.saved_map import load_saved_map
 from gridnav.pipelines.carmen_mapping import map_carmen_log
 
 DATA = Path(__file__).resolve().parent.parent / "data" / "carmen"

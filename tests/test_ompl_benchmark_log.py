@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from gridnav.cli import main
-from gridnav.io.ompl_benchmark_log import (STATUS_ENUM, LogFormatError, read_ompl_benchmark_log)
+from gridnav.formats.ompl_benchmark_log import (STATUS_ENUM, LogFormatError, read_ompl_benchmark_log)
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "data" / "movingai"

@@ -30,9 +30,9 @@ from gridnav.cli import main
 from gridnav.config import CarmenMappingConfig, ConfigError
 from gridnav.config.bag import BagMappingConfig
 from gridnav.config.planner_settings import validated
-from gridnav.io.carmen import read_carmen_log
-from gridnav.io.ros_bag import BagError, BagLaserScan
-from gridnav.io.saved_map import load_map
+from gridnav.formats.carmen import read_carmen_log
+from gridnav.formats.ros_bag import BagError, BagLaserScan
+from gridnav.formats.saved_map import load_map
 from gridnav.pipelines.bag_mapping import map_ros_bag
 from gridnav.sources.bag_scans import BagReport, bag_scans, scan_beams, survey_ros_bag
 from gridnav.sources.carmen_scans import log_grid_geometry, survey_carmen_log

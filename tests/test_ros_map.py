@@ -10,7 +10,7 @@ from PIL import Image
 
 import gridnav
 from gridnav.cli import main
-from gridnav.io.ros_map import class_log_odds
+from gridnav.formats.ros_map import class_log_odds
 
 WILLOW_DIR = Path(__file__).resolve().parent.parent / "data" / "ros_maps" / "willow_garage"
 WILLOW = WILLOW_DIR / "willow-2010-02-18-0.10.yaml"

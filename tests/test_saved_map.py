@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import gridnav
-from gridnav.io.saved_map import FORMAT_VERSION
+from gridnav.formats.saved_map import FORMAT_VERSION
 
 
 def odd_grid() -> gridnav.LogOddsGrid:

@@ -44,10 +44,10 @@ from gridnav.config import (
     parse_scenario,
 )
 from gridnav.config.bag import BagMappingConfig
-from gridnav.io.carmen import read_carmen_log
-from gridnav.io.loaded_map import LoadedMap
-from gridnav.io.ros_map import read_ros_map, write_ros_map
-from gridnav.io.saved_map import load_map, save_map
+from gridnav.formats.carmen import read_carmen_log
+from gridnav.formats.loaded_map import LoadedMap
+from gridnav.formats.ros_map import read_ros_map, write_ros_map
+from gridnav.formats.saved_map import load_map, save_map
 from gridnav.pipelines.bag_mapping import BagMap, map_ros_bag
 from gridnav.pipelines.carmen_mapping import CarmenMap, map_carmen_log
 from gridnav.pipelines.mapping import MappingRun, map_scans, run_mapping

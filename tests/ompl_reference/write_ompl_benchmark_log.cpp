@@ -1,7 +1,7 @@
 // Writes the log of OMPL's own ompl::tools::Benchmark on a trivial problem (an empty unit square,
 // RRT, RRT-Connect and RRT* (whose best cost over time fills the log's progress section), two runs
 // each, one experiment parameter) to the path given, so that the tests can compare the structure of
-// gridnav's OMPL benchmark logs (python/gridnav/io/ompl_benchmark_log.py) with the one OMPL writes.
+// gridnav's OMPL benchmark logs (python/gridnav/formats/ompl_benchmark_log.py) with the one OMPL writes.
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRT.h>

@@ -157,7 +157,7 @@ def test_carmen_logs_read_back_or_are_refused_naming_the_file_and_line(lines, gz
     path = workdir / ("generated.log.gz" if gz else "generated.log")
     write(path, content)
     skip = data.draw(st.booleans())
-    report = gridnav.io.carmen.CarmenReport()
+    report = gridnav.formats.carmen.CarmenReport()
     try:
         scans = list(gridnav.read_carmen_log(path, skip_bad_lines=skip, report=report))
     except READ_ERRORS as exc:
@@ -302,7 +302,7 @@ def test_truncated_or_mutated_real_files_are_read_or_refused(which, data, workdi
             return list(gridnav.read_carmen_log(p))
     else:
         ros = sorted((DATA / "ros_maps").rglob("*.yaml"))[0]
-        image = gridnav.io.ros_map.image_path(ros, gridnav.io.ros_map.read_ros_map_yaml(ros))
+        image = gridnav.formats.ros_map.image_path(ros, gridnav.formats.ros_map.read_ros_map_yaml(ros))
         yaml_text = ros.read_bytes() if which == "ros_yaml" else None
         source = ros if which == "ros_yaml" else image
         name = "real.yaml" if which == "ros_yaml" else image.name

@@ -19,9 +19,9 @@ import numpy as np
 
 from gridnav.cli.common import add_common, add_schema_options, changes, option_name, say, scenario_from
 from gridnav.config import PLANNER_TITLES, PlannerSettings, PlanningConfig, Scenario, planner_info
-from gridnav.io.loaded_map import LoadedMap
+from gridnav.formats.loaded_map import LoadedMap
+from gridnav.formats.saved_map import load_map
 from gridnav.io.planning_files import length_unit, write_planning_files
-from gridnav.io.saved_map import load_map
 from gridnav.pipelines.map_planning import map_planning_spec, run_map_planning
 from gridnav.pipelines.planning import PlanningRun, run_planning, shortest_path
 from gridnav.sources.world import build_world, check_scenario

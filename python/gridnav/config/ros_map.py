@@ -1,5 +1,5 @@
 """The schema of a ROS map_server map's YAML file: the image it describes and how its pixels read as
-occupancy. Pure data: reading the image and building a grid from it is ``gridnav.io.ros_map``'s job.
+occupancy. Pure data: reading the image and building a grid from it is ``gridnav.formats.ros_map``'s job.
 
 The keys are map_server's (ROS 1 ``map_server``, ROS 2 ``nav2_map_server``)::
 

@@ -1,2 +1,3 @@
-"""Files: atomic writes, the files a mapping or planning run writes, and the readers of the formats
-the field uses (the core's MovingAI reader today)."""
+"""The files of a run: what a command writes into its ``--out`` folder (the folder itself, the
+figures, plan.json, a sweep's tables and logs), from the results of ``pipelines`` and the figures of
+``viz``. The file formats these files are written in live below, in ``gridnav.formats``."""

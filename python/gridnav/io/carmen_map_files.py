@@ -2,8 +2,8 @@
 for ROS.
 
 ``map.png``            the occupancy probabilities in metres, y up, with a colour bar and a scale bar;
-``map.npz``            the grid, reloadable bit for bit (``gridnav.io.saved_map``, frame "metric");
-``map.yaml``, ``map.pgm``  a ROS map_server map (``gridnav.io.ros_map``, trinary, its default thresholds).
+``map.npz``            the grid, reloadable bit for bit (``gridnav.formats.saved_map``, frame "metric");
+``map.yaml``, ``map.pgm``  a ROS map_server map (``gridnav.formats.ros_map``, trinary, its default thresholds).
 
 Every file is written atomically.
 """
@@ -17,9 +17,9 @@ from typing import Protocol
 import numpy as np
 
 from gridnav import _core
+from gridnav.formats.ros_map import write_ros_map
+from gridnav.formats.saved_map import save_map
 from gridnav.io.mapping_files import save_figure
-from gridnav.io.ros_map import write_ros_map
-from gridnav.io.saved_map import save_map
 from gridnav.pipelines.carmen_mapping import CarmenMap
 from gridnav.viz.probability_map import probability_map_figure
 

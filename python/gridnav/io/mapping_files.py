@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from gridnav.io.atomic import atomic_write
+from gridnav.formats.atomic import atomic_write
 from gridnav.pipelines.mapping import MappingRun
 from gridnav.viz.map_figures import map_step_figure, steps_montage, zoom_box
 from gridnav.viz.map_legend import add_map_legend, add_probability_bar

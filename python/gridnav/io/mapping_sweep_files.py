@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from gridnav import _core
-from gridnav.io.atomic import atomic_write
+from gridnav.formats.atomic import atomic_write
 from gridnav.io.carmen_map_files import write_map_files
 from gridnav.pipelines.mapping_sweep import loaded_grid
 

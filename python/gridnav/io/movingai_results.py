@@ -7,7 +7,7 @@
 - ``summary.json`` and ``summary.md``: per planner, the success rate, the median path length over
   each optimum, the median times (see ``summary_rows``);
 - ``ompl/<map>_q<query>.log``: each query as an experiment in OMPL's benchmark log format, every
-  planner and seed of it (see ``gridnav.io.ompl_benchmark_log``), for ``ompl_benchmark_statistics.py``
+  planner and seed of it (see ``gridnav.formats.ompl_benchmark_log``), for ``ompl_benchmark_statistics.py``
   and Planner Arena;
 - ``sweep.json``: the sweep's settings, size, where it ran, its time, the tasks resumed from an
   earlier run, retried after a worker died, or failed.
@@ -27,8 +27,8 @@ from typing import Any
 
 from gridnav import __version__
 from gridnav.config import PLANNER_TITLES, planner_info
-from gridnav.io.atomic import atomic_write
-from gridnav.io.ompl_benchmark_log import (STATUS_EXACT_SOLUTION, STATUS_TIMEOUT, BenchmarkExperiment,
+from gridnav.formats.atomic import atomic_write
+from gridnav.formats.ompl_benchmark_log import (STATUS_EXACT_SOLUTION, STATUS_TIMEOUT, BenchmarkExperiment,
                                            BenchmarkPlanner, write_ompl_benchmark_log)
 from gridnav.pipelines.movingai_runs import MovingAISweepResult
 

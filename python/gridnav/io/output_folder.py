@@ -23,7 +23,7 @@ import tempfile
 from pathlib import Path
 from types import TracebackType
 
-from gridnav.io.atomic import current_umask
+from gridnav.formats.atomic import current_umask
 
 MANIFEST = "gridnav-run.json"
 MANIFEST_FORMAT = "gridnav-run"

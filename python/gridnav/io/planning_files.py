@@ -13,7 +13,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from gridnav.config import PLANNER_TITLES, planner_info
-from gridnav.io.atomic import atomic_write
+from gridnav.formats.atomic import atomic_write
 from gridnav.io.mapping_files import save_figure
 from gridnav.pipelines.planning import PlanningRun
 from gridnav.viz.plan_figures import convergence_figure, plan_figure

@@ -8,7 +8,7 @@ import os
 from dataclasses import dataclass
 
 from gridnav.config.bag import BagMappingConfig
-from gridnav.io.ros_bag import BagError
+from gridnav.formats.ros_bag import BagError
 from gridnav.pipelines.log_mapping import MappedLog, map_surveyed_log
 from gridnav.pipelines.mapping import Progress
 from gridnav.sources.bag_scans import BagReport, BagSurvey, bag_scans, survey_ros_bag

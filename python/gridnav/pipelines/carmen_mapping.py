@@ -7,7 +7,7 @@ import os
 from dataclasses import dataclass
 
 from gridnav.config import CarmenMappingConfig
-from gridnav.io.carmen import CarmenReport
+from gridnav.formats.carmen import CarmenReport
 from gridnav.pipelines.log_mapping import MappedLog, map_surveyed_log
 from gridnav.pipelines.mapping import Progress
 from gridnav.sources.carmen_scans import LogSurvey, carmen_scans, survey_carmen_log

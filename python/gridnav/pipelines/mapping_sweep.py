@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from gridnav.config.mapping_sweep import MappingSweep
-from gridnav.io.saved_map import load_saved_map, save_map
+from gridnav.formats.saved_map import load_saved_map, save_map
 from gridnav.pipelines.carmen_mapping import map_carmen_log
 from gridnav.pipelines.sweep_engine import SweepTask
 

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from gridnav.io.atomic import atomic_write
+from gridnav.formats.atomic import atomic_write
 
 
 @dataclass(frozen=True)

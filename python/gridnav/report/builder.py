@@ -15,7 +15,7 @@ from types import ModuleType
 import matplotlib
 from jinja2 import Environment, PackageLoader, StrictUndefined
 
-from gridnav.io.atomic import atomic_write
+from gridnav.formats.atomic import atomic_write
 from gridnav.report import (beyond, planning_section, task1_data_structure, task2_ray_casting, task3_tenth_measurement,
                             task4_complexity)
 from gridnav.report.benchmark_record import BenchmarkRecord

@@ -14,7 +14,7 @@ from matplotlib.figure import Figure
 from tqdm import tqdm
 
 from gridnav.config import Scenario, load_scenario
-from gridnav.io.atomic import atomic_write
+from gridnav.formats.atomic import atomic_write
 from gridnav.pipelines.mapping import MappingRun, run_mapping
 from gridnav.report.benchmark_record import BenchmarkRecord
 from gridnav.report.budgets import Budgets

@@ -1,6 +1,6 @@
 """A ROS bag's laser scans as scans for the mapping pipeline, in metres, posed from its odometry or tf.
 
-The bag is read twice, each time message by message (``gridnav.io.ros_bag``):
+The bag is read twice, each time message by message (``gridnav.formats.ros_bag``):
 
 1. ``survey_ros_bag`` reads the robot's poses into a ``PoseTrack`` (56 bytes a pose while they are
    read, 32 after: the stream of stamped poses is the one thing kept whole, since a scan needs the
@@ -38,7 +38,7 @@ from pathlib import Path
 import numpy as np
 
 from gridnav.config.bag import BagMappingConfig
-from gridnav.io.ros_bag import LASER_SCAN, NANOSECONDS, ODOMETRY, TRANSFORM_TYPES, BagError, BagLaserScan, RosBag
+from gridnav.formats.ros_bag import LASER_SCAN, NANOSECONDS, ODOMETRY, TRANSFORM_TYPES, BagError, BagLaserScan, RosBag
 from gridnav.sources.laser_mount import LaserMount, StaticTransform, laser_mount
 from gridnav.sources.pose_track import PoseTrack, quaternion_yaw
 from gridnav.sources.scans import ScanBatch

@@ -1,6 +1,6 @@
 """A CARMEN laser log as scans for the mapping pipeline, in metres.
 
-The log is read twice, each time streaming (``gridnav.io.carmen``): ``survey_carmen_log`` first
+The log is read twice, each time streaming (``gridnav.formats.carmen``): ``survey_carmen_log`` first
 (the number of scans and the bounding box of the laser's positions, so that a grid can be sized
 before any scan is inserted), then ``carmen_scans`` yields the scans as ``ScanBatch`` es of at most
 ``batch_size`` scans. Memory is one batch and a few numbers, however long the log.
@@ -22,7 +22,7 @@ from typing import Protocol
 import numpy as np
 
 from gridnav import _core
-from gridnav.io.carmen import CarmenReport, LaserScan, read_carmen_log
+from gridnav.formats.carmen import CarmenReport, LaserScan, read_carmen_log
 from gridnav.sources.scans import ScanBatch
 
 

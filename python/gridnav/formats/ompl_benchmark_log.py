@@ -35,7 +35,7 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from gridnav.io.atomic import atomic_write
+from gridnav.formats.atomic import atomic_write
 
 TYPES = ("BOOLEAN", "INTEGER", "REAL", "STRING", "ENUM")
 # OMPL's enum of a run's status (ompl::base::PlannerStatus), in its order: a status is an index. This is

@@ -55,8 +55,8 @@ from PIL import Image, UnidentifiedImageError
 from gridnav import _core
 from gridnav.config.planner_settings import validated
 from gridnav.config.ros_map import RosMapYaml, ros_map_yaml
-from gridnav.io.atomic import atomic_write
-from gridnav.io.loaded_map import LoadedMap
+from gridnav.formats.atomic import atomic_write
+from gridnav.formats.loaded_map import LoadedMap
 
 # map_saver's pixel values of a trinary map.
 OCCUPIED_PIXEL = 0

@@ -22,7 +22,7 @@ API
     ==================  ===============  ===================================================
 
 ``load_map(path) -> LoadedMap``
-    A saved map.npz, or a map_server YAML (``.yaml``/``.yml``, see ``gridnav.io.ros_map``), as a
+    A saved map.npz, or a map_server YAML (``.yaml``/``.yml``, see ``gridnav.formats.ros_map``), as a
     LoadedMap (grid, model, frame, source, and for a YAML its keys: thresholds, mode, yaw).
 
 A file that is not an .npz archive (or is truncated), an archive without ``format_version`` (e.g.
@@ -40,9 +40,9 @@ from pathlib import Path
 import numpy as np
 
 from gridnav import _core
-from gridnav.io.atomic import atomic_write
-from gridnav.io.loaded_map import MAP_FRAMES, LoadedMap
-from gridnav.io.ros_map import read_ros_map
+from gridnav.formats.atomic import atomic_write
+from gridnav.formats.loaded_map import MAP_FRAMES, LoadedMap
+from gridnav.formats.ros_map import read_ros_map
 
 FORMAT_VERSION = 1
 REQUIRED_KEYS = ("format_version", "log_odds", "resolution", "origin", "prior_log_odds", "clamp_min", "clamp_max",
