@@ -49,7 +49,7 @@ def test_plan_on_willow_garage_in_metres(tmp_path):
     assert doc["path_length"] >= gridnav.shortest_path(loaded.occupancy(), START, GOAL)[0]
     assert doc["unknown_length"] == 0.0  # unknown cells were obstacles: the path never crosses one
     # The Python API, same seed: the same path.
-    run = loaded.plan(START, GOAL, robot_radius=0.2)
+    run = gridnav.plan_on_map(loaded, START, GOAL, robot_radius=0.2)
     assert run.result.path.tolist() == doc["path"] and run.unknown_length == 0.0 and run.frame == "metric"
 
 
@@ -158,7 +158,7 @@ def test_mapped_canonical_plan_reports_its_unknown_length(tmp_path, canonical_ru
 
 def test_the_picture_of_a_metric_map_is_its_probabilities_with_y_up():
     loaded = gridnav.load_map(WILLOW)
-    run = loaded.plan(START, GOAL, robot_radius=0.2)
+    run = gridnav.plan_on_map(loaded, START, GOAL, robot_radius=0.2)
     r = run.result
     fig = plan_figure(run.occupied, run.geometry, r.tree.nodes, r.tree.parents, r.path, START, GOAL, 0.6, "t",
                       inflated=run.inflated, log_odds=run.log_odds, y_up=True, unit="m")

@@ -50,6 +50,7 @@ from gridnav.formats.ros_map import read_ros_map, write_ros_map
 from gridnav.formats.saved_map import load_map, save_map
 from gridnav.pipelines.bag_mapping import BagMap, map_ros_bag
 from gridnav.pipelines.carmen_mapping import CarmenMap, map_carmen_log
+from gridnav.pipelines.map_planning import plan_on_map
 from gridnav.pipelines.mapping import MappingRun, map_scans, run_mapping
 from gridnav.pipelines.planning import (PlanningRun, PointlessSettingWarning, RrtPlanner, plan, planning_grid,
                                        run_planning, shortest_path)
@@ -108,6 +109,7 @@ __all__ = [
     "memory_limit",
     "parse_scenario",
     "plan",
+    "plan_on_map",
     "planning_grid",
     "probability_to_log_odds",
     "read_carmen_log",

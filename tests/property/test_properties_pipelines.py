@@ -195,7 +195,7 @@ def test_loaded_maps_plan_free_paths_or_refuse_the_query(g, data, tmp_path_facto
         "occupied_above": st.one_of(st.floats(0.01, 0.99), any_float),
         "max_iterations": st.integers(-1, 400), "seed": st.integers(0, 5)}))
     try:
-        run = loaded.plan(start, goal, **options)
+        run = gridnav.plan_on_map(loaded, start, goal, **options)
     except INPUT_ERRORS as exc:
         assert str(path) in str(exc) or any(k in str(exc) for k in ("start", "goal", *options)), str(exc)
         return

@@ -1,5 +1,6 @@
 """A map read back from a file: the log-odds grid, the sensor model it was mapped with (if known), its
-frame, and for a ROS map_server map the keys of its YAML. ``gridnav.load_map`` returns one."""
+frame, and for a ROS map_server map the keys of its YAML. ``gridnav.load_map`` returns one;
+``gridnav.plan_on_map`` plans on it."""
 
 from __future__ import annotations
 
@@ -12,8 +13,6 @@ import numpy as np
 from gridnav import _core
 from gridnav.config.choices import UNKNOWN_POLICIES
 from gridnav.config.ros_map import RosMapYaml
-from gridnav.pipelines.map_planning import map_planning_spec, run_map_planning
-from gridnav.pipelines.planning import PlanningRun
 
 MapFrame = Literal["image", "metric"]
 # "image": y grows downward and headings are compass degrees (the canonical scene, its figures);
@@ -75,20 +74,6 @@ class LoadedMap:
         self.check_plannable()
         threshold = self.default_occupied_above if occupied_above is None else occupied_above
         return _core.OccupancyGrid.from_log_odds(self.grid, threshold, unknown)
-
-    def plan(self, start, goal, **options: Any) -> PlanningRun:
-        """Plan from ``start`` to ``goal`` ((x, y) in the map's units: metres for a ROS map) on this map.
-
-        options: PlanningConfig's keys but start, goal and on (planner, seed, step, goal_radius,
-        robot_radius, unknown, occupied_above, ...). Defaults: unknown "occupied",
-        occupied_above ``default_occupied_above``, step and goal radius scaled to the map's size
-        (see gridnav.pipelines.map_planning). The PlanningRun keeps the grid's log-odds and the
-        path's ``unknown_length``. Raises ValueError for a bad option, a start or goal that is not
-        on a free cell, or a map with a nonzero yaw.
-        """
-        self.check_plannable()
-        spec = map_planning_spec(self.geometry, start, goal, self.default_occupied_above, "LoadedMap.plan", **options)
-        return run_map_planning(self.grid, spec, self.frame, str(self.source))
 
 
 __all__ = ["MAP_FRAMES", "LoadedMap", "MapFrame"]

@@ -18,6 +18,7 @@ from typing import Any
 from gridnav import _core
 from gridnav.config import PlannerSettings, PlanningConfig
 from gridnav.config.planner_settings import validated
+from gridnav.formats.loaded_map import LoadedMap
 from gridnav.pipelines.planning import PlanningRun, RrtPlanner, planning_run
 from gridnav.sources.world import check_point_free
 
@@ -74,4 +75,20 @@ def run_map_planning(grid: _core.LogOddsGrid, spec: PlanningConfig, frame: str =
     return planning_run(occupancy, planner, result, spec, grid, frame=frame, map_file=map_file)
 
 
-__all__ = ["CANONICAL_SIDE", "map_planning_spec", "run_map_planning", "scaled_distances"]
+def plan_on_map(loaded: LoadedMap, start: Sequence[float], goal: Sequence[float], **options: Any) -> PlanningRun:
+    """Plan from ``start`` to ``goal`` ((x, y) in the map's units: metres for a ROS map) on a map read
+    from a file (``gridnav.load_map``).
+
+    options: PlanningConfig's keys but start, goal and on (planner, seed, step, goal_radius,
+    robot_radius, unknown, occupied_above, ...). Defaults: unknown "occupied", occupied_above the
+    map's ``default_occupied_above``, step and goal radius scaled to the map's size (see the
+    module's docstring). The PlanningRun keeps the grid's log-odds and the path's
+    ``unknown_length``. Raises ValueError for a bad option, a start or goal that is not on a free
+    cell, or a map with a nonzero yaw.
+    """
+    loaded.check_plannable()
+    spec = map_planning_spec(loaded.geometry, start, goal, loaded.default_occupied_above, "plan_on_map", **options)
+    return run_map_planning(loaded.grid, spec, loaded.frame, str(loaded.source))
+
+
+__all__ = ["CANONICAL_SIDE", "map_planning_spec", "plan_on_map", "run_map_planning", "scaled_distances"]
