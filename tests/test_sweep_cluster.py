@@ -4,6 +4,7 @@ mid-way and restarted with the same folder, and the progress lines."""
 
 import contextlib
 import csv
+import dataclasses
 import io
 import json
 import os
@@ -17,8 +18,9 @@ import pytest
 
 from gridnav.cli import main
 from gridnav.config.movingai_sweep import MovingAISweep
-from gridnav.pipelines.movingai_runs import run_key, run_movingai_sweep
-from gridnav.pipelines.sweep_engine import CrashOnce, SweepTask, run_sweep
+from gridnav.pipelines.movingai_runs import movingai_sweep_result, prepare_movingai_sweep, run_key
+from gridnav.pipelines.sweep_engine import SweepTask, run_sweep
+from worker_crash import CrashOnce
 
 DATA = Path(__file__).resolve().parent.parent / "data" / "movingai"
 MAP, SCEN = DATA / "den312d.map", DATA / "den312d.map.scen"
@@ -74,8 +76,11 @@ def test_a_worker_that_dies_has_its_task_run_again_and_reported(serial_out, tmp_
     sweep = MovingAISweep(planners=("rrt", "rrt-connect", "rrt-star"), seeds=3, settings={"max_iterations": 3000})
     victim = run_key(MAP.name, 1, "rrt-star", 2)
     marker = tmp_path / "crashed"
-    result = run_movingai_sweep(MAP, SCEN, sweep, tmp_path / "journal", workers=2,
-                                crash_once=CrashOnce(victim, marker))
+    queries, tasks = prepare_movingai_sweep(MAP, SCEN, sweep)
+    # The victim's worker ends itself the first time it runs the task; the scheduler hands the task on.
+    tasks = [dataclasses.replace(t, function=CrashOnce(t.function, marker)) if t.key == victim else t for t in tasks]
+    outcome = run_sweep(tasks, tmp_path / "journal", workers=2)
+    result = movingai_sweep_result(MAP, SCEN, sweep, queries, tasks, outcome)
     assert marker.exists()  # the worker did end itself, once
     assert result.outcome.retried.get(victim, 0) >= 1 and not result.outcome.failed
     assert len(result.runs) == 18

@@ -36,7 +36,7 @@ from gridnav.config.movingai_sweep import MovingAISweep
 from gridnav.pipelines.map_planning import scaled_distances
 from gridnav.config import planner_info
 from gridnav.pipelines.planning import RrtPlanner, shortest_path, tree_vertices
-from gridnav.pipelines.sweep_engine import CrashOnce, Progress, SweepOutcome, SweepTask, run_sweep
+from gridnav.pipelines.sweep_engine import Progress, SweepOutcome, SweepTask, run_sweep
 from gridnav.sources.world import check_point_free
 
 
@@ -199,19 +199,24 @@ def prepare_movingai_sweep(map_file: Path, scenario_file: Path,
 
 def run_movingai_sweep(map_file: Path, scenario_file: Path, sweep: MovingAISweep, journal: Path, *,
                        serial: bool = False, scheduler: str | None = None, workers: int | None = None,
-                       progress: Callable[[Progress], None] | None = None,
-                       crash_once: CrashOnce | None = None) -> MovingAISweepResult:
+                       progress: Callable[[Progress], None] | None = None) -> MovingAISweepResult:
     """Read and check the map and the queries, then run every task not yet in ``journal`` (see
     ``run_sweep`` for where). The any-angle optimum joins each run record (None without a path)."""
     queries, tasks = prepare_movingai_sweep(map_file, scenario_file, sweep)
-    outcome = run_sweep(tasks, journal, serial=serial, scheduler=scheduler, workers=workers, progress=progress,
-                        crash_once=crash_once)
+    outcome = run_sweep(tasks, journal, serial=serial, scheduler=scheduler, workers=workers, progress=progress)
+    return movingai_sweep_result(map_file, scenario_file, sweep, queries, tasks, outcome)
+
+
+def movingai_sweep_result(map_file: Path, scenario_file: Path, sweep: MovingAISweep, queries: list[MovingAIQuery],
+                          tasks: list[SweepTask], outcome: SweepOutcome) -> MovingAISweepResult:
+    """What the sweep of ``tasks`` (those of ``prepare_movingai_sweep``) gave: the run records in task
+    order, each with its query's any-angle optimum, and the optimums."""
     optimums = {q.index: outcome.results[optimum_key(map_file.name, q.index)] for q in queries
                 if optimum_key(map_file.name, q.index) in outcome.results}
     runs = []
     for task in tasks:
         record = outcome.results.get(task.key)
-        if task.function is run_query and record is not None:
+        if isinstance(task.argument, RunTask) and record is not None:
             optimum = optimums.get(record["query"])
             runs.append({**record, "any_angle_optimum": None if optimum is None else optimum["length"]})
     return MovingAISweepResult(map_file, scenario_file, sweep, queries, runs, optimums, outcome, len(tasks))
@@ -222,5 +227,5 @@ def replan(map_file: Path, record: dict[str, Any]) -> _core.PlannerResult:
     return RrtPlanner(_map(str(map_file)), **record["settings"]).plan(tuple(record["start"]), tuple(record["goal"]))
 
 
-__all__ = ["MovingAIQuery", "MovingAISweepResult", "prepare_movingai_sweep", "run_movingai_sweep", "OptimumTask", "RunTask", "chosen_queries", "optimum_key", "query_optimum",
+__all__ = ["MovingAIQuery", "MovingAISweepResult", "movingai_sweep_result", "prepare_movingai_sweep", "run_movingai_sweep", "OptimumTask", "RunTask", "chosen_queries", "optimum_key", "query_optimum",
            "read_sweep_queries", "replan", "run_key", "run_query", "sweep_tasks"]

@@ -71,19 +71,8 @@ class SweepOutcome:
     elapsed_s: float = 0.0
 
 
-@dataclass(frozen=True)
-class CrashOnce:
-    """For the tests of retries: the worker running task ``key`` ends its process (``os._exit``) on
-    the first attempt, the one that finds no ``marker`` file (it creates it first). Only on a
-    cluster: in this process it would end the sweep itself."""
-
-    key: str
-    marker: Path
-
-
 def run_sweep(tasks: Sequence[SweepTask], journal: Path, *, serial: bool = False, scheduler: str | None = None,
-              workers: int | None = None, progress: Callable[[Progress], None] | None = None,
-              crash_once: CrashOnce | None = None) -> SweepOutcome:
+              workers: int | None = None, progress: Callable[[Progress], None] | None = None) -> SweepOutcome:
     """Run ``tasks`` not yet in ``journal``: in this process (``serial``), on the cluster whose
     scheduler is at ``scheduler``, or else on a local cluster of ``workers`` processes (default:
     the core count), one thread each. ``progress`` is called at the start and after every task.
@@ -97,8 +86,6 @@ def run_sweep(tasks: Sequence[SweepTask], journal: Path, *, serial: bool = False
         raise ValueError("workers: the cluster at the scheduler has its own workers")
     if workers is not None and workers < 1:
         raise ValueError(f"workers: must be at least 1, got {workers}")
-    if crash_once is not None and serial:
-        raise ValueError("crash_once: only on a cluster (in this process it would end the sweep)")
     entries = check_journal(tasks, journal)
     outcome = SweepOutcome()
     outcome.results = {k: e["result"] for k, e in entries.items() if e is not None}
@@ -108,7 +95,7 @@ def run_sweep(tasks: Sequence[SweepTask], journal: Path, *, serial: bool = False
     if serial:
         _run_here(todo, journal, outcome, len(tasks), progress)
     else:
-        _run_on_cluster(todo, journal, outcome, len(tasks), progress, scheduler, workers, crash_once)
+        _run_on_cluster(todo, journal, outcome, len(tasks), progress, scheduler, workers)
     outcome.elapsed_s = time.perf_counter() - started
     return outcome
 
@@ -170,15 +157,6 @@ def _run_here(todo: Sequence[SweepTask], journal: Path, outcome: SweepOutcome, t
         _report(progress, outcome, 1 if i + 1 < len(todo) else 0, total)
 
 
-def attempt(function: Callable[[Any], Any], argument: Any, crash_marker: str | None = None) -> Any:
-    """What a worker runs: ``function(argument)``; with ``crash_marker``, first end the worker's
-    process if the marker does not exist yet (see CrashOnce)."""
-    if crash_marker is not None and not os.path.exists(crash_marker):
-        Path(crash_marker).touch()
-        os._exit(70)
-    return function(argument)
-
-
 def _suspicious_counts(dask_scheduler, keys: list[str]) -> dict[str, int]:
     """On the scheduler: how often each task was on a worker that died."""
     counts = {}
@@ -190,7 +168,7 @@ def _suspicious_counts(dask_scheduler, keys: list[str]) -> dict[str, int]:
 
 
 def _run_on_cluster(todo: Sequence[SweepTask], journal: Path, outcome: SweepOutcome, total: int, progress,
-                    scheduler: str | None, workers: int | None, crash_once: CrashOnce | None) -> None:
+                    scheduler: str | None, workers: int | None) -> None:
     # Imported here: a serial sweep, and every other command, does without distributed's start-up.
     from distributed import Client, LocalCluster, as_completed
 
@@ -213,11 +191,10 @@ def _run_on_cluster(todo: Sequence[SweepTask], journal: Path, outcome: SweepOutc
             outcome.workers = len(client.scheduler_info(n_workers=-1)["workers"])
             futures, by_key = {}, {t.key: t for t in todo}
             for task in todo:
-                marker = str(crash_once.marker) if crash_once is not None and crash_once.key == task.key else None
                 # Costlier tasks first (dask's priority), so that no long task is left for the end
                 # while the other workers have nothing to do.
-                futures[client.submit(attempt, task.function, task.argument, marker, key=task.key, pure=False,
-                                      retries=0, priority=task.cost)] = task.key
+                futures[client.submit(task.function, task.argument, key=task.key, pure=False, retries=0,
+                                      priority=task.cost)] = task.key
             _report(progress, outcome, min(len(todo), outcome.workers), total)
             left = len(todo)
             for future in as_completed(futures):
