@@ -3,13 +3,10 @@
 from __future__ import annotations
 
 import argparse
-import time
-from pathlib import Path
 
-from gridnav.cli.common import add_common, add_schema_options, say, scenario_from
-from gridnav.config import MappingConfig, Scenario
-from gridnav.io.mapping_files import write_mapping_files
-from gridnav.pipelines.mapping import MappingRun, run_mapping
+from gridnav.cli.common import add_common, add_schema_options, scenario_from
+from gridnav.cli.scenario_steps import map_scenario
+from gridnav.config import MappingConfig
 from gridnav.sources.world import check_scenario
 
 MAPPING_OPTIONS = ("extra_pose", "mode", "snapshot_every")
@@ -22,15 +19,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     add_common(p)
     add_schema_options(p, MappingConfig, MAPPING_OPTIONS)
     p.set_defaults(func=run)
-
-
-def map_scenario(scenario: Scenario, out: Path) -> MappingRun:
-    t0 = time.perf_counter()
-    total = len(scenario.mapping.all_poses())
-    result = run_mapping(scenario, progress=lambda done, n: say(f"map: scan {done}/{n} inserted"))
-    say(f"map: {total} scans in {time.perf_counter() - t0:.2f} s ({scenario.mapping.mode})")
-    write_mapping_files(result, out, progress=lambda m: say(f"map: {m}"))
-    return result
 
 
 def run(args: argparse.Namespace) -> int:

@@ -1,7 +1,8 @@
 """``gridnav movingai MAP SCEN --out DIR``: a MovingAI benchmark sweep, every chosen query with every
 planner and seed, on a local cluster of worker processes (``--workers N``, default the core count),
 on an existing ``dask.distributed`` cluster (``--scheduler ADDRESS``) or in this process
-(``--serial``); the files of ``gridnav.io.movingai_results`` and ``plan.png``.
+(``--serial``); the files of ``gridnav.io.movingai_results`` and the ``plan.png`` of
+``gridnav.io.movingai_picture``.
 
 Every argument is checked, and the map and the queries read, before any work starts: a mistake is
 one line ``gridnav movingai: ...`` and exit code 2. The results folder is written beside and swapped
@@ -24,9 +25,9 @@ from gridnav.cli.sweep_progress import SweepProgress
 from gridnav.config import PLANNER_TITLES, PLANNERS, PlannerSettings
 from gridnav.config.movingai_sweep import DEFAULT_PLANNERS, SWEEP_SETTINGS, MovingAISweep
 from gridnav.config.planner_settings import validated
-from gridnav.io.mapping_files import save_figure
+from gridnav.io.movingai_picture import write_movingai_picture
 from gridnav.io.movingai_results import write_movingai_results
-from gridnav.pipelines.movingai_runs import MovingAISweepResult, prepare_movingai_sweep, replan, run_movingai_sweep
+from gridnav.pipelines.movingai_runs import prepare_movingai_sweep, run_movingai_sweep
 from gridnav.pipelines.sweep_engine import check_journal
 
 COMMAND = "movingai"
@@ -86,28 +87,6 @@ def check_arguments(args: argparse.Namespace) -> MovingAISweep:
     return sweep
 
 
-def write_picture(result: MovingAISweepResult, out: Path) -> Path | None:
-    """plan.png: the longest query (by its octile optimum), the first planner of --planners, the first seed, planned
-    again here for its tree."""
-    from gridnav import _core
-    from gridnav.viz.movingai_figure import movingai_run_figure
-
-    if not result.runs:
-        return None
-    longest = max(result.queries, key=lambda q: (q.octile_optimum, -q.index))
-    first = [r for r in result.runs if r["query"] == longest.index]
-    if not first:
-        return None
-    record = first[0]
-    optimum = result.optimums.get(longest.index)
-    grid = _core.read_movingai_map(str(result.map_file))
-    figure = movingai_run_figure(grid, record, replan(result.map_file, record),
-                                 None if optimum is None else optimum["path"], result.map_file.name)
-    path = out / "plan.png"
-    save_figure(figure, path)
-    return path
-
-
 def run(args: argparse.Namespace) -> int:
     sweep = check_arguments(args)
     started = datetime.now(timezone.utc)
@@ -124,7 +103,7 @@ def run(args: argparse.Namespace) -> int:
         progress.close()
     o = result.outcome
     write_movingai_results(result, args.out, started)
-    write_picture(result, args.out)
+    write_movingai_picture(result, args.out)
     retried = retried_text(o.retried)
     say(f"{COMMAND}: {result.total_tasks} tasks ({len(result.runs)} runs, {len(result.queries)} optimums) "
         f"{o.where}, {o.elapsed_s:.2f} s; resumed from the journal {len(o.resumed)}, failed {len(o.failed)}, "

@@ -15,16 +15,15 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-import numpy as np
-
 from gridnav.cli.common import add_common, add_schema_options, changes, option_name, say, scenario_from
-from gridnav.config import PLANNER_TITLES, PlannerSettings, PlanningConfig, Scenario, planner_info
+from gridnav.cli.scenario_steps import budget_text, plan_scenario, report_planning
+from gridnav.config import PLANNER_TITLES, PlanningConfig
 from gridnav.formats.loaded_map import LoadedMap
 from gridnav.formats.saved_map import load_map
-from gridnav.io.planning_files import length_unit, write_planning_files
+from gridnav.io.planning_files import write_planning_files
 from gridnav.pipelines.map_planning import map_planning_spec, run_map_planning
-from gridnav.pipelines.planning import PlanningRun, run_planning, shortest_path
-from gridnav.sources.world import build_world, check_scenario
+from gridnav.pipelines.planning import PlanningRun
+from gridnav.sources.world import check_scenario
 
 PLANNING_OPTIONS = tuple(PlanningConfig.model_fields)
 # What --map decides itself: the query must be given, and the grid planned on is the map.
@@ -50,58 +49,6 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _report(name: str, run: PlanningRun) -> None:
-    r, s = run.result, run.spec
-    info = planner_info(s.planner)
-    unit = " m" if length_unit(run) == "m" else ""
-    if not r.solved and not info.samples:
-        say(f"plan: {name}: no path exists (the search is complete, {r.elapsed_s:.3f} s)")
-        return
-    if not r.solved:
-        say(f"plan: {name} found no path: {r.iterations} iterations in {r.elapsed_s:.2f} s ({r.stop_reason})")
-        return
-    unknown = "" if run.unknown_length is None else f", {run.unknown_length:.2f}{unit} through unknown cells"
-    if not info.samples:
-        say(f"plan: {name} solved: path {r.path_length:.2f}{unit} long{unknown}, {len(r.path) - 2} corners, "
-            f"in {r.elapsed_s:.3f} s")
-    else:
-        vertices = (f"{r.tree.size} + {r.goal_tree.size} vertices" if info.two_trees else f"{r.tree.size} vertices")
-        say(f"plan: {name} solved: path {r.path_length:.2f}{unit} long{unknown}, {vertices}, "
-            f"{r.iterations} iterations in {r.elapsed_s:.2f} s (first solution after {r.first_solution_iteration} "
-            f"iterations, {r.time_to_first_solution_s:.3f} s)")
-    if r.shortcut is not None:
-        say(f"plan: the shortcut: {r.shortcut.length_before:.2f}{unit} -> {r.path_length:.2f}{unit} in "
-            f"{1000 * r.shortcut.time_s:.2f} ms")
-
-
-def budget_text(spec: PlannerSettings) -> str:
-    """'up to 50000 iterations / 10 s', or 'for 1 s' without an iteration budget."""
-    if spec.max_iterations is None:
-        return f"for {spec.time_limit:g} s"
-    return f"up to {spec.max_iterations} iterations / {spec.time_limit:g} s"
-
-
-def plan_scenario(scenario: Scenario, out: Path, stem: str, log_odds: np.ndarray | None = None) -> PlanningRun:
-    """Plan the scenario's query and write {stem}.png / .json (and {stem}_convergence.png for RRT* and
-    Informed RRT*)."""
-    spec = scenario.planning
-    name = PLANNER_TITLES[spec.planner]
-    where = "the ground truth" if spec.on == "world" else f"the mapped grid (unknown cells {spec.unknown})"
-    say(f"plan: {name} on {where} from {spec.start} to {spec.goal}, seed {spec.seed}, "
-        f"{budget_text(spec)}")
-    result = run_planning(scenario, spec, log_odds)
-    r = result.result
-    _report(name, result)
-    optimum = None
-    if spec.on == "world" and spec.robot_radius == 0:
-        optimum, _ = shortest_path(build_world(scenario.world), spec.start, spec.goal)
-        if planner_info(spec.planner).anytime and r.solved:
-            say(f"plan: {name} is {100 * (r.path_length / optimum - 1):.2f} % longer than the optimum {optimum:.2f}")
-    # On the mapped grid the picture shows the map's probabilities, not the ground truth.
-    write_planning_files(result, out, stem, optimum=optimum, progress=lambda m: say(f"plan: {m}"))
-    return result
-
-
 def plan_map_file(loaded: LoadedMap, spec: PlanningConfig, out: Path, stem: str = "plan") -> PlanningRun:
     """Plan ``spec``'s query on a map read from a file and write {stem}.png / .json (and the
     convergence plot for RRT* and Informed RRT*)."""
@@ -113,7 +60,7 @@ def plan_map_file(loaded: LoadedMap, spec: PlanningConfig, out: Path, stem: str 
         f"{spec.goal_radius:g}{unit}, robot radius {spec.robot_radius:g}{unit}, seed {spec.seed}, "
         f"{budget_text(spec)}")
     result = run_map_planning(loaded.grid, spec, loaded.frame, str(loaded.source))
-    _report(name, result)
+    report_planning(name, result)
     write_planning_files(result, out, stem, progress=lambda m: say(f"plan: {m}"))
     return result
 

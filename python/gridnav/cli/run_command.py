@@ -6,8 +6,7 @@ from __future__ import annotations
 import argparse
 
 from gridnav.cli.common import add_common, add_schema_options, option_name, say, scenario_from
-from gridnav.cli.map_command import map_scenario
-from gridnav.cli.plan_command import plan_scenario
+from gridnav.cli.scenario_steps import map_scenario, plan_scenario
 from gridnav.config import SAMPLING_PLANNERS, MappingConfig
 from gridnav.sources.world import check_scenario
 

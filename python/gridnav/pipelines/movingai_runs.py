@@ -227,5 +227,31 @@ def replan(map_file: Path, record: dict[str, Any]) -> _core.PlannerResult:
     return RrtPlanner(_map(str(map_file)), **record["settings"]).plan(tuple(record["start"]), tuple(record["goal"]))
 
 
+@dataclass(frozen=True)
+class PicturedRun:
+    """The run a sweep's picture shows: the map, the run's record, the run planned again (``replan``)
+    for its tree, and its query's any-angle optimum (vertices (K, 2); None without a path)."""
+
+    grid: _core.OccupancyGrid
+    record: dict[str, Any]
+    result: _core.PlannerResult
+    optimum_path: np.ndarray | None
+
+
+def pictured_run(result: MovingAISweepResult) -> PicturedRun | None:
+    """The longest query (by its octile optimum) with the sweep's first planner and first seed, planned
+    again here for its tree; None when the sweep has no run of that query."""
+    if not result.runs:
+        return None
+    longest = max(result.queries, key=lambda q: (q.octile_optimum, -q.index))
+    first = [r for r in result.runs if r["query"] == longest.index]  # task order: planner, then seed
+    if not first:
+        return None
+    record = first[0]
+    optimum = result.optimums.get(longest.index)
+    optimum_path = None if optimum is None else np.asarray(optimum["path"], dtype=np.float64).reshape(-1, 2)
+    return PicturedRun(_map(str(result.map_file)), record, replan(result.map_file, record), optimum_path)
+
+
 __all__ = ["MovingAIQuery", "MovingAISweepResult", "movingai_sweep_result", "prepare_movingai_sweep", "run_movingai_sweep", "OptimumTask", "RunTask", "chosen_queries", "optimum_key", "query_optimum",
-           "read_sweep_queries", "replan", "run_key", "run_query", "sweep_tasks"]
+           "PicturedRun", "pictured_run", "read_sweep_queries", "replan", "run_key", "run_query", "sweep_tasks"]

@@ -10,16 +10,17 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 
 from gridnav import _core
-from gridnav.config import PLANNER_TITLES, planner_info
+from gridnav.config import PLANNER_TITLES
 from gridnav.viz.plan_figures import plan_figure, plot_path
 
 OPTIMUM_COLOR = "tab:green"
 
 
 def movingai_run_figure(grid: _core.OccupancyGrid, record: dict[str, Any], result: _core.PlannerResult,
-                        optimum_path: np.ndarray | None, map_name: str) -> Figure:
+                        optimum_path: np.ndarray | None, map_name: str, goal_radius: float = 0.0) -> Figure:
     """``record`` (a run record of ``gridnav.pipelines.movingai_runs``) drawn from ``result``, its run
-    planned again for the tree; ``optimum_path`` (K, 2), the any-angle optimum (None: no path)."""
+    planned again for the tree; ``optimum_path`` (K, 2), the any-angle optimum (None: no path);
+    ``goal_radius``, the circle drawn around the goal (0: none, for a planner that uses none)."""
     planner = record["planner"]
     settings = record["settings"]
     outcome = (f"path {result.path_length:.2f} long" if result.solved else "no path within the budget")
@@ -30,8 +31,7 @@ def movingai_run_figure(grid: _core.OccupancyGrid, record: dict[str, Any], resul
              f"{result.iterations} iterations, step {settings['step']:g}")
     goal_tree = result.goal_tree
     fig = plan_figure(grid.cells, grid.geometry, result.tree.nodes, result.tree.parents, result.path, record["start"],
-                      record["goal"], settings["goal_radius"] if planner_info(planner).uses("goal_radius") else 0.0,
-                      title, goal_nodes=None if goal_tree is None else goal_tree.nodes,
+                      record["goal"], goal_radius, title, goal_nodes=None if goal_tree is None else goal_tree.nodes,
                       goal_parents=None if goal_tree is None else goal_tree.parents)
     ax = fig.axes[0]
     if optimum_path is not None and len(optimum_path):
