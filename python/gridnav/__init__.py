@@ -1,8 +1,10 @@
 """gridnav: exact log-odds occupancy-grid mapping and RRT/RRT* planning with a C++17 core.
 
 The layers, each a sub-package, with data flowing one way: ``config`` (the schema of scenarios and
-planner settings) -> ``sources`` (worlds and scans built from it) -> ``pipelines`` (whole batches to
-the C++ core, ``_core``) -> numpy arrays -> ``io`` (files) and ``viz`` (figures); ``cli`` drives them.
+planner settings) -> ``formats`` (the files the field uses, read and written) -> ``sources`` (worlds
+and scans built from them) -> ``pipelines`` (whole batches to the C++ core, ``_core``) -> numpy
+arrays -> ``viz`` (figures) and ``io`` (a run's files) -> ``report``; ``cli`` drives them. Each
+imports only the layers below it (docs/layout.md; tests/test_import_layers.py checks it).
 """
 
 from gridnav._core import (
