@@ -59,7 +59,21 @@ if(SKBUILD)
   file(GLOB GRIDNAV_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpp/bindings/*.cpp)
   pybind11_add_module(_core ${GRIDNAV_BINDING_SOURCES})
   target_link_libraries(_core PRIVATE gridnav_core)
+  # _core.library_versions() (gridnav --version): OMPL's version from its own header, so the extension
+  # sees OMPL's include directory (libompl is linked through the core already); OctoMap's from its CMake
+  # package, when the build machine has one (it has no version header, and the core does not link it).
+  target_link_libraries(_core PRIVATE ${GRIDNAV_OMPL_TARGET})
+  find_package(octomap QUIET)
+  if(octomap_FOUND)
+    target_compile_definitions(_core PRIVATE GRIDNAV_OCTOMAP_VERSION="${octomap_VERSION}")
+  endif()
   install(TARGETS _core DESTINATION gridnav)
+  # What `gridnav report` reads by default, shipped so that the installed command runs from any folder:
+  # the benchmark's record it quotes (as make bench last wrote it) and the Intel log of its
+  # data-structure section, with that log's GPL-3.0 licence and credit beside it.
+  install(FILES docs/performance.json data/carmen/intel-corrected.log.gz data/carmen/LICENSE_ple_repo_GPL-3.0.txt
+                data/carmen/README.md
+          DESTINATION gridnav/report/data)
 endif()
 
 # OctoMap is the reference the tests cross-validate against and the peer the mapping benchmarks run

@@ -43,8 +43,9 @@ build/.apt-done:
 	fi
 	@mkdir -p build && touch $@
 
-# The package is rebuilt whenever a source file changes.
-SOURCES := CMakeLists.txt pyproject.toml $(shell find cpp python -type f 2>/dev/null)
+# The package is rebuilt whenever a source file changes, or a file it ships (gridnav report's inputs).
+SOURCES := CMakeLists.txt pyproject.toml $(shell find cpp python -type f 2>/dev/null) docs/performance.json \
+           data/carmen/intel-corrected.log.gz
 $(VENV)/.installed: build/.apt-done $(SOURCES)
 	[ -x $(PY) ] || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip

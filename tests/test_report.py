@@ -8,7 +8,9 @@ from pathlib import Path
 import pytest
 
 from gridnav.cli import main
+from gridnav.report.benchmark_record import BenchmarkRecord
 from gridnav.report.builder import SECTIONS
+from gridnav.report.shipped_inputs import BENCHMARK, CARMEN_LOG, shipped
 
 PNG = b"\x89PNG\r\n\x1a\n"
 REPO = Path(__file__).resolve().parents[1]
@@ -16,10 +18,36 @@ REPO = Path(__file__).resolve().parents[1]
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
+    """The report as an installed command writes it from any folder: from an empty temporary folder,
+    with the benchmark's record and the Intel log shipped with gridnav."""
     out = tmp_path_factory.mktemp("report")
-    assert main(["report", "--out", str(out), "--quick", "--benchmark", str(REPO / "docs" / "performance.json"),
-                 "--carmen-log", str(REPO / "data" / "carmen" / "intel-corrected.log.gz")]) == 0
+    with pytest.MonkeyPatch.context() as patch:
+        patch.chdir(tmp_path_factory.mktemp("elsewhere"))
+        assert main(["report", "--out", str(out), "--quick"]) == 0
     return out
+
+
+def test_the_shipped_inputs_are_the_repositorys_files():
+    assert shipped(BENCHMARK).read_bytes() == (REPO / "docs" / "performance.json").read_bytes()
+    assert shipped(CARMEN_LOG).read_bytes() == (REPO / "data" / "carmen" / "intel-corrected.log.gz").read_bytes()
+    assert (shipped(CARMEN_LOG).parent / "LICENSE_ple_repo_GPL-3.0.txt").is_file()
+
+
+def test_the_report_quotes_the_shipped_benchmark_record(report):
+    """Run from elsewhere, the report still finds the record: every quote is dated, none is missing."""
+    text = (report / "report.md").read_text()
+    record = BenchmarkRecord.read(REPO / "docs" / "performance.json")
+    for section in ("planning", "scaling"):
+        assert f"*Quoted* from {record.provenance(section)}" in text
+    assert "an unknown date" not in text and "holds no such figure" not in text
+
+
+@pytest.mark.parametrize("option", ["--benchmark", "--carmen-log"])
+def test_a_named_input_that_is_missing_is_one_line_before_any_work(tmp_path, capsys, option):
+    missing = tmp_path / "missing.file"
+    assert main(["report", "--out", str(tmp_path / "out"), "--quick", option, str(missing)]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [f"gridnav report: error: {option}: no such file: {missing}"]
+    assert not (tmp_path / "out").exists()
 
 
 def markdown_tables(text: str) -> list[list[list[str]]]:

@@ -9,5 +9,6 @@ void bind_mapping(pybind11::module_& m);
 void bind_planning(pybind11::module_& m);
 void bind_files(pybind11::module_& m);
 void bind_memory(pybind11::module_& m);
+void bind_versions(pybind11::module_& m);
 
 }  // namespace gridnav::bindings

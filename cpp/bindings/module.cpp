@@ -10,4 +10,5 @@ PYBIND11_MODULE(_core, m) {
     gridnav::bindings::bind_planning(m);
     gridnav::bindings::bind_files(m);
     gridnav::bindings::bind_memory(m);
+    gridnav::bindings::bind_versions(m);
 }

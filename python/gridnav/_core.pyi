@@ -723,6 +723,12 @@ def insert_scans(grid: LogOddsGrid, model: SensorModel, origins: typing.Any, ang
     mode 'per-scan' (each cell once per scan, occupied wins; OctoMap's insertPointCloud) or
     'per-beam' (each beam in turn; insertRay); 'per_scan' and 'per_beam' are accepted too.
     """
+def library_versions() -> dict[str, str]:
+    """
+    The libraries this module was compiled against, name -> version ('3.4.0'): Eigen and OMPL from
+    their headers, OctoMap (the C++ tests' reference, not linked) from the CMake package found at
+    build time when one was, and pybind11.
+    """
 def log_odds_to_probability(log_odds: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
     p = 1 / (1 + exp(-l)).

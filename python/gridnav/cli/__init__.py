@@ -1,9 +1,14 @@
 """The ``gridnav`` command, one module per command: ``gridnav map``, ``gridnav plan``, ``gridnav run``,
 ``gridnav carmen``, ``gridnav bag``, ``gridnav report``, ``gridnav movingai``, ``gridnav sweep``.
 
+``gridnav`` alone prints the help; ``gridnav --version`` the version, with those of the libraries the
+core was built against. A value may start with a minus (``--start -3.5,-26.9``), and a renamed option
+keeps its old name as an alias that warns (``gridnav.cli.common.RENAMED_OPTIONS``).
+
 Exit codes: 0 done; 1 the planner found no path within its budget (the files are written all the
 same); 2 a bad argument, scenario or file (one line on stderr, ``gridnav COMMAND: error: ...``); 130 interrupted by Ctrl-C (SIGINT),
-143 terminated (SIGTERM), each with one line and no traceback.
+143 terminated (SIGTERM), each with one line and no traceback, from the first instant: the console
+script's entry (``gridnav_entry``) handles both before this package is imported.
 
 A command that writes a folder (``--out``) writes into a staging folder beside it and swaps it in
 when it has finished (``gridnav.io.output_folder``): an interrupted or failed run leaves the previous
@@ -14,58 +19,22 @@ from __future__ import annotations
 
 import signal
 import sys
-import threading
 import warnings
 
 from gridnav.cli import (bag_command, carmen_command, map_command, movingai_command, plan_command, report_command,
                          run_command, sweep_command)
 from gridnav.cli.common import OneLineParser, say
+from gridnav.cli.version import ShowVersion
 from gridnav.io.output_folder import OutputFolder
+from gridnav_entry import StopSignals, Terminated, stopped
 
 COMMANDS = (map_command, plan_command, run_command, carmen_command, bag_command, report_command, movingai_command,
             sweep_command)
 
 
-class Terminated(BaseException):
-    """SIGTERM, raised in the main thread like KeyboardInterrupt for SIGINT, so that the same clean-up
-    runs (a BaseException: no ``except Exception`` swallows it)."""
-
-
-class StopSignals:
-    """SIGINT and SIGTERM raise KeyboardInterrupt and Terminated, and are remembered: Python drops an
-    exception raised inside a finalizer (a ``__del__`` that runs at that moment), so the exception
-    alone could be lost and the run go on to commit. ``check()`` before committing raises it again.
-    Handlers are installed from the main thread only (Python allows no other), and not for a signal
-    the process was started ignoring (a background job of a script, nohup): that choice is kept."""
-
-    def __init__(self) -> None:
-        self.received: int | None = None
-        self._previous: dict[int, object] = {}
-
-    def __enter__(self) -> "StopSignals":
-        if threading.current_thread() is threading.main_thread():
-            for signum in (signal.SIGINT, signal.SIGTERM):
-                if signal.getsignal(signum) is not signal.SIG_IGN:
-                    self._previous[signum] = signal.signal(signum, self._stop)
-        return self
-
-    def __exit__(self, *exc) -> None:
-        for signum, handler in self._previous.items():
-            signal.signal(signum, handler)
-
-    def _stop(self, signum, frame) -> None:
-        self.received = signum
-        self.check()
-
-    def check(self) -> None:
-        if self.received == signal.SIGINT:
-            raise KeyboardInterrupt
-        if self.received == signal.SIGTERM:
-            raise Terminated
-
-
 def build_parser() -> OneLineParser:
     parser = OneLineParser(prog="gridnav", description="Occupancy-grid mapping and RRT planning.")
+    parser.add_argument("--version", action=ShowVersion)
     sub = parser.add_subparsers(dest="command", required=True, parser_class=OneLineParser)
     for command in COMMANDS:
         command.add_parser(sub)
@@ -73,13 +42,17 @@ def build_parser() -> OneLineParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    try:
-        args = build_parser().parse_args(argv)
-    except SystemExit as exc:  # --help, or a usage error already printed in one line
-        return int(exc.code or 0)
+    parser = build_parser()
+    if not (sys.argv[1:] if argv is None else argv):  # `gridnav` alone: what it can do, not a usage error
+        parser.print_help()
+        return 0
     with StopSignals() as signals, warnings.catch_warnings():  # warnings: once each, one line, whatever
-        warnings.simplefilter("default")                          # filters the caller set
-        warnings.showwarning = _one_line_warning
+        warnings.simplefilter("default")                          # filters the caller set (and an old
+        warnings.showwarning = _one_line_warning                  # option's name while parsing)
+        try:
+            args = parser.parse_args(argv)
+        except SystemExit as exc:  # --help, --version, or a usage error already printed in one line
+            return int(exc.code or 0)
         return _run(args, argv, signals)
 
 
@@ -100,9 +73,9 @@ def _run(args, argv: list[str] | None, signals: StopSignals) -> int:
         print(f"gridnav {args.command}: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        return _stopped("interrupted (Ctrl-C)", folder, 130)
+        return _stopped(signal.SIGINT, folder)
     except Terminated:
-        return _stopped("terminated (SIGTERM)", folder, 143)
+        return _stopped(signal.SIGTERM, folder)
 
 
 def _one_line_warning(message, category, filename, lineno, file=None, line=None) -> None:
@@ -110,7 +83,5 @@ def _one_line_warning(message, category, filename, lineno, file=None, line=None)
     print(f"gridnav: warning: {message}", file=sys.stderr, flush=True)
 
 
-def _stopped(why: str, folder: OutputFolder | None, code: int) -> int:
-    kept = "" if folder is None else f"; {folder.path} holds what it held before"
-    print(f"\ngridnav: {why}{kept}", file=sys.stderr)
-    return code
+def _stopped(signum: int, folder: OutputFolder | None) -> int:
+    return stopped(signum, "" if folder is None else f"; {folder.path} holds what it held before")

@@ -22,6 +22,7 @@ from gridnav.report.benchmark_record import BenchmarkRecord
 from gridnav.report.budgets import budgets
 from gridnav.report.context import ReportContext
 from gridnav.report.html_page import anchor, write_html
+from gridnav.report.shipped_inputs import BENCHMARK, CARMEN_LOG, shipped
 from gridnav.report.tables import number
 
 # The sections in the assignment's order; each module has TITLE, TEMPLATE, STEPS and build(ctx).
@@ -57,14 +58,16 @@ def machine_description() -> str:
     return f"{cpu}, {os.cpu_count()} cores, {platform.system()} {platform.release()}, Python {platform.python_version()}"
 
 
-def build_report(out_dir: Path, quick: bool = False, benchmark: Path = Path("docs/performance.json"),
-                 carmen_log: Path = Path("data/carmen/intel-corrected.log.gz")) -> BuiltReport:
-    """Measure every section and write DIR/report.md, DIR/report.html and the figures (PNG)."""
+def build_report(out_dir: Path, quick: bool = False, benchmark: Path | None = None,
+                 carmen_log: Path | None = None) -> BuiltReport:
+    """Measure every section and write DIR/report.md, DIR/report.html and the figures (PNG). The
+    benchmark's record and the Intel log default to the copies shipped with gridnav."""
     matplotlib.use("Agg")
     t0 = time.perf_counter()
     out_dir.mkdir(parents=True, exist_ok=True)
+    benchmark = shipped(BENCHMARK) if benchmark is None else benchmark
     ctx = ReportContext(out_dir=out_dir, budgets=budgets(quick), benchmark=BenchmarkRecord.read(benchmark),
-                        carmen_log=carmen_log)
+                        carmen_log=shipped(CARMEN_LOG) if carmen_log is None else carmen_log)
     env = template_environment()
     rendered = []
     for section in SECTIONS:
