@@ -1,5 +1,5 @@
 """The planners at their default settings, as a user of gridnav.plan meets them: the numbers of
-docs/planning.md's "Measured" section, printed as its Markdown list with the machine's line.
+docs/planning.md's section "Measured at the defaults", printed as a Markdown list after the machine's line.
 
     .venv/bin/python benchmarks/planning_defaults.py [--seeds N]
 
