@@ -63,7 +63,8 @@ def test_willow_garage_reads_as_map_server_reads_it():
     assert loaded.grid.probability(269, 131) > 0.65
     world = loaded.occupancy(unknown="occupied")
     assert not world.is_free_point(26.95, 13.15)
-    # A point in the open lab of the upper right (the README's start) is free, and so is the goal.
+    # A point in the open lab of the upper right (the start of docs/real-data.md's query) is free,
+    # and so is the goal.
     assert world.is_free_point(41.8, 39.8) and world.is_free_point(30.0, 8.8)
     assert loaded.grid.probability(*g.world_to_cell(41.8, 39.8)) < 0.196
 
