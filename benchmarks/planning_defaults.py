@@ -43,9 +43,10 @@ def canonical_world() -> gridnav.OccupancyGrid:
     return world
 
 
-def best_by(improvements: np.ndarray, seconds: float) -> float:
-    """The best length a run had found by ``seconds`` (rows: iteration, time, length); inf without one."""
-    found = improvements[improvements[:, 1] <= seconds, 2]
+def best_by(convergence: np.ndarray, seconds: float) -> float:
+    """The best length a run had found by ``seconds`` (its convergence rows: iteration, time, length);
+    inf without one."""
+    found = convergence[convergence[:, 1] <= seconds, 2]
     return float(found.min()) if found.size else math.inf
 
 
@@ -72,9 +73,10 @@ def main() -> None:
 
     gaps = {}
     for name in ("rrt-star", "informed-rrt-star"):
-        runs = [gridnav.plan(world, START, GOAL, planner=name, seed=s, time_limit=ANYTIME_SECONDS[-1],
-                             max_iterations=10_000_000) for s in range(1, args.seeds // 2 + 1)]
-        gaps[name] = [100 * (np.median([best_by(r.improvements, t) for r in runs]) / optimum - 1)
+        # A time limit alone: the run goes on until the time is up, whatever the samples.
+        runs = [gridnav.plan(world, START, GOAL, planner=name, seed=s, time_limit=ANYTIME_SECONDS[-1])
+                for s in range(1, args.seeds // 2 + 1)]
+        gaps[name] = [100 * (np.median([best_by(r.convergence, t) for r in runs]) / optimum - 1)
                       for t in ANYTIME_SECONDS]
 
     ratios = []
@@ -103,11 +105,11 @@ def main() -> None:
     print(f"- **Gap to the optimum** {optimum:.2f}, canonical problem, median of {args.seeds // 2} seeds: RRT* "
           f"{star[0]:.2f} % after 0.1 s and {star[1]:.2f} % after 1 s; Informed RRT* {informed[0]:.2f} % and "
           f"{informed[1]:.2f} %.")
-    before = np.median([r.length_before_shortcut for r in shortcut])
+    before = np.median([r.shortcut.length_before for r in shortcut])
     after = np.median([r.path_length for r in shortcut])
     print(f"- **The shortcut** takes RRT's first paths from a median {before:.1f} to {after:.1f} "
           f"({100 * (after / optimum - 1):.2f} % above the optimum) in a median "
-          f"{1e3 * np.median([r.shortcut_time_s for r in shortcut]):.2g} ms.")
+          f"{1e3 * np.median([r.shortcut.time_s for r in shortcut]):.2g} ms.")
 
 
 if __name__ == "__main__":
