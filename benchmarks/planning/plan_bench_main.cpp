@@ -2,7 +2,7 @@
 // it). Each command prints one JSON object per line; `gridnav_plan_bench COMMAND --help` lists its
 // options and their defaults.
 //
-//   gridnav_plan_bench compare  PROBLEM --planners P1[@V1],P2[@V2],... [--seeds N] [--first-limit S] [--budget S]
+//   gridnav_plan_bench compare  PROBLEM --planners P1[+POST][@V1[:B1]],P2[@V2],... [--seeds N] [--first-limit S] [--budget S]
 //   gridnav_plan_bench optimum  PROBLEM [--repeat N]
 //   gridnav_plan_bench nearest  --sizes N1,N2,... [--queries Q] [--linear-queries Q] [--seed S]
 //   gridnav_plan_bench scaling  --iterations N1,N2,... [--seeds N]
@@ -12,8 +12,9 @@
 // --start X,Y --goal X,Y` for a query of one's own on a MovingAI-format map (a real map exported to
 // that format). compare runs every planner once per seed, the planners interleaved (their order
 // rotating with the seed), so that machine noise hits all of them alike; P@V runs planner P at
-// setting V (planner_runs.hpp: a steer distance, or the BIT* family's samples per batch), so that one
-// process sweeps a planner's setting beside the others.
+// setting V (planner_runs.hpp: a steer distance, or the BIT* family's samples per batch), P@V:B also
+// at goal bias B, so that one process sweeps a planner's settings beside the others; P+shortcut and
+// P+simplify are pipelines, the planner followed by gridnav's shortcut or OMPL's path simplifier.
 #include <chrono>
 #include <cstdint>
 #include <stdexcept>
@@ -169,6 +170,9 @@ int compare(const CompareOptions& o) {
                 {"time_to_first_solution_s", r.time_to_first_solution_s},
                 {"first_length", r.first_length},
                 {"final_length", r.final_length},
+                {"planner_length", r.planner_length},
+                {"post_s", r.post_s},
+                {"goal_bias", r.goal_bias},
                 {"iterations", r.iterations},
                 {"vertices", r.vertices},
                 {"elapsed_s", r.elapsed_s},
@@ -249,7 +253,9 @@ int main(int argc, char** argv) {
     compare_command->add_option("--planners", compare_options.planners, "comma-separated PLANNER or PLANNER@VALUE: "
                                 "gridnav-rrt, gridnav-rrt-star, gridnav-rrt-connect, gridnav-informed-rrt-star, "
                                 "ompl-rrt, ompl-rrtconnect, ompl-rrtstar, ompl-informed-rrtstar, ompl-sorrtstar, "
-                                "ompl-bitstar, ompl-abitstar, ompl-aitstar; VALUE a steer distance or samples per batch")
+                                "ompl-bitstar, ompl-abitstar, ompl-aitstar, each optionally followed by +shortcut "
+                                "(gridnav's), +simplify or +simplify-converged (OMPL's PathSimplifier); VALUE a steer distance or samples "
+                                "per batch, optionally :BIAS, the goal bias")
         ->required()
         ->delimiter(',')
         ->check(bench_cli::accepted_by(planner_config_from_text, "PLANNER[@VALUE]"));

@@ -1,7 +1,8 @@
 // OMPL's planners on gridnav's exact checks (the adapter gridnav/ompl_exact_checks.hpp): the set-up
-// checks states and edges exactly as gridnav does, and OMPL's RRT then solves the problems gridnav's
-// RRT solves, with paths that gridnav's exact check accepts. So the planning benchmark compares like
-// with like. OMPL's seed is set once, in test_main.cpp.
+// checks states and edges exactly as gridnav does and gives OMPL the exact goal state, and OMPL's RRT
+// then solves the problems gridnav's RRT solves, with paths that end exactly at the goal (nothing
+// appended) and that gridnav's exact check accepts. So the planning benchmark compares like with like.
+// OMPL's seed is set once, in test_main.cpp.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -11,7 +12,9 @@
 #include <vector>
 
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -118,28 +121,24 @@ TEST_CASE("the exact motion validator is gridnav's segment check, in both direct
     for (ob::State* s : {p, q, last}) wsi->freeState(s);
 }
 
-TEST_CASE("the exact goal is gridnav's: within the radius and with a free edge to the goal point") {
+TEST_CASE("OMPL is given the exact goal state, as SimpleSetup gives it") {
     const OccupancyGrid world = test::canonical_world();
     const ob::SpaceInformationPtr si = ompl_exact::make_space_information(world);
-    // A goal right of the square's lower corner (500.5, 500.5): (505, 470) is 20.6 away with a free
-    // edge; (490, 505) is 25 away but its edge cuts the corner; (510, 530) is 40 away.
-    const ompl_exact::ExactGoal goal(si, world, Vector2(510, 490), 30.0);
-    ob::State* near_free = state_at(si, Vector2(505, 470));
-    ob::State* near_blocked_edge = state_at(si, Vector2(490, 505));
-    ob::State* far = state_at(si, Vector2(510, 530));
-    REQUIRE(si->isValid(near_blocked_edge));
-    REQUIRE_FALSE(segment_is_free(world, Vector2(490, 505), Vector2(510, 490)));
-    double d = -1.0;
-    CHECK(goal.isSatisfied(near_free, &d));
-    CHECK(d == doctest::Approx(std::hypot(5.0, 20.0)));
-    CHECK_FALSE(goal.isSatisfied(near_blocked_edge, &d));
-    CHECK(d == doctest::Approx(25.0));
-    CHECK_FALSE(goal.isSatisfied(far));
-    // Goal sampling (goal bias, RRTConnect's goal tree) gives the goal point itself.
+    const ob::ProblemDefinitionPtr pdef = ompl_exact::make_problem(si, Vector2(70, 422), Vector2(658, 435));
+    const auto goal = std::dynamic_pointer_cast<ob::GoalState>(pdef->getGoal());
+    REQUIRE(goal != nullptr);
+    CHECK(goal->getThreshold() == std::numeric_limits<double>::epsilon());
+    CHECK(ompl_exact::point_of(goal->getState()) == Vector2(658, 435));
+    // No goal region: a state a hundredth of a cell from the goal, with a free edge to it, is no goal.
+    ob::State* at = state_at(si, Vector2(658, 435));
+    ob::State* near = state_at(si, Vector2(658.01, 435));
+    CHECK(goal->isSatisfied(at));
+    CHECK_FALSE(goal->isSatisfied(near));
+    // Goal sampling (goal bias, RRTConnect's goal tree) gives the goal state itself.
     ob::State* sampled = si->allocState();
-    goal.sampleGoal(sampled);
-    CHECK(ompl_exact::point_of(sampled) == Vector2(510, 490));
-    for (ob::State* s : {near_free, near_blocked_edge, far, sampled}) si->freeState(s);
+    goal->sampleGoal(sampled);
+    CHECK(ompl_exact::point_of(sampled) == Vector2(658, 435));
+    for (ob::State* s : {at, near, sampled}) si->freeState(s);
 }
 
 TEST_CASE("OMPL's RRT on gridnav's exact checks solves the problems gridnav's RRT solves") {
@@ -158,7 +157,7 @@ TEST_CASE("OMPL's RRT on gridnav's exact checks solves the problems gridnav's RR
             REQUIRE(mine.status == PlannerStatus::Solved);
             check_path(p, mine.path);
 
-            // OMPL's RRT and RRTConnect with the same steer distance, goal bias and goal region. Each
+            // OMPL's RRT and RRTConnect with the same steer distance and goal bias, to the exact goal. Each
             // run draws fresh seeds from OMPL's seeded generator.
             std::vector<ob::PlannerPtr> planners;
             auto rrt = std::make_shared<og::RRT>(si);
@@ -170,17 +169,21 @@ TEST_CASE("OMPL's RRT on gridnav's exact checks solves the problems gridnav's RR
             planners.push_back(connect);
             for (const ob::PlannerPtr& planner : planners) {
                 CAPTURE(planner->getName());
-                const ob::ProblemDefinitionPtr pdef = ompl_exact::make_problem(si, p.grid, p.start, p.goal, p.goal_radius);
+                const ob::ProblemDefinitionPtr pdef = ompl_exact::make_problem(si, p.start, p.goal);
                 planner->setProblemDefinition(pdef);
                 planner->setup();
                 REQUIRE(planner->solve(after_iterations(*o.max_iterations)) == ob::PlannerStatus::EXACT_SOLUTION);
-                check_path(p, ompl_exact::solution_points(*pdef->getSolutionPath()->as<og::PathGeometric>(), p.goal));
+                const auto& returned = *pdef->getSolutionPath()->as<og::PathGeometric>();
+                const Points2 path = ompl_exact::solution_points(returned);
+                // OMPL's own path, nothing appended: it ends at the goal by itself.
+                CHECK(path.rows() == static_cast<Eigen::Index>(returned.getStateCount()));
+                check_path(p, path);
             }
         }
     }
 }
 
-TEST_CASE("OMPL's RRT* family on gridnav's exact checks returns paths gridnav's check accepts") {
+TEST_CASE("OMPL's RRT* family on gridnav's exact checks ends at the goal and reports its own path's length") {
     const std::vector<Problem> all = problems();
     const Problem& p = all.front();  // the canonical problem
     const ob::SpaceInformationPtr si = ompl_exact::make_space_information(p.grid);
@@ -190,12 +193,33 @@ TEST_CASE("OMPL's RRT* family on gridnav's exact checks returns paths gridnav's 
         CAPTURE(planner->getName());
         planner->setRange(p.step);
         planner->setGoalBias(0.05);
-        const ob::ProblemDefinitionPtr pdef = ompl_exact::make_problem(si, p.grid, p.start, p.goal, p.goal_radius);
+        const ob::ProblemDefinitionPtr pdef = ompl_exact::make_problem(si, p.start, p.goal);
+        std::vector<double> reported;
+        pdef->setIntermediateSolutionCallback(
+            [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
+                reported.push_back(cost.value());
+            });
         planner->setProblemDefinition(pdef);
         planner->setup();
         REQUIRE(planner->solve(after_iterations(3000)) == ob::PlannerStatus::EXACT_SOLUTION);
-        const Points2 path = ompl_exact::solution_points(*pdef->getSolutionPath()->as<og::PathGeometric>(), p.goal);
+        const auto& returned = *pdef->getSolutionPath()->as<og::PathGeometric>();
+        const Points2 path = ompl_exact::solution_points(returned);
+        CHECK(path.rows() == static_cast<Eigen::Index>(returned.getStateCount()));
         check_path(p, path);
-        CHECK(ompl_exact::polyline_length(path) >= (p.goal - p.start).norm());
+        // The length the benchmark reads (the last improvement OMPL reported, the returned path's
+        // length) is that of the polyline OMPL returned: no last segment it did not optimise.
+        const double length = ompl_exact::polyline_length(path);
+        REQUIRE_FALSE(reported.empty());
+        CHECK(reported.back() == doctest::Approx(length).epsilon(1e-12));
+        CHECK(returned.length() == doctest::Approx(length).epsilon(1e-12));
+        CHECK(length >= (p.goal - p.start).norm());
+
+        // OMPL's path simplifier, on the same exact motion check, as SimpleSetup::simplifySolution()
+        // runs it: the path still ends at the goal, passes the exact check and is no longer.
+        og::PathGeometric simplified(returned);
+        og::PathSimplifier(si, pdef->getGoal(), pdef->getOptimizationObjective()).simplifyMax(simplified);
+        const Points2 short_path = ompl_exact::solution_points(simplified);
+        check_path(p, short_path);
+        CHECK(ompl_exact::polyline_length(short_path) <= length + 1e-9);
     }
 }

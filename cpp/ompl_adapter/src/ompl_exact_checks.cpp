@@ -4,6 +4,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include <limits>
 #include <memory>
 
 #include "gridnav/segment_check.hpp"
@@ -50,23 +51,6 @@ bool ExactMotionValidator::free_both_ways(const Vector2& a, const Vector2& b) co
     return segment_is_free(grid_, a, b) && segment_is_free(grid_, b, a);
 }
 
-ExactGoal::ExactGoal(const ob::SpaceInformationPtr& si, const OccupancyGrid& grid, const Vector2& goal, double radius)
-    : GoalState(si), grid_(grid), goal_(goal) {
-    ob::ScopedState<ob::RealVectorStateSpace> g(si);
-    g[0] = goal.x();
-    g[1] = goal.y();
-    setState(g.get());
-    setThreshold(radius);
-}
-
-bool ExactGoal::isSatisfied(const ob::State* st) const { return isSatisfied(st, nullptr); }
-
-bool ExactGoal::isSatisfied(const ob::State* st, double* distance) const {
-    const double d = distanceGoal(st);
-    if (distance != nullptr) *distance = d;
-    return d <= threshold_ && segment_is_free(grid_, point_of(st), goal_);
-}
-
 ob::SpaceInformationPtr make_space_information(const OccupancyGrid& grid) {
     const GridGeometry& g = grid.geometry();
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -86,24 +70,26 @@ ob::SpaceInformationPtr make_space_information(const OccupancyGrid& grid) {
     return si;
 }
 
-ob::ProblemDefinitionPtr make_problem(const ob::SpaceInformationPtr& si, const OccupancyGrid& grid,
-                                      const Vector2& start, const Vector2& goal, double goal_radius) {
+double exact_goal_threshold() { return std::numeric_limits<double>::epsilon(); }
+
+ob::ProblemDefinitionPtr make_problem(const ob::SpaceInformationPtr& si, const Vector2& start, const Vector2& goal) {
     auto pdef = std::make_shared<ob::ProblemDefinition>(si);
     ob::ScopedState<ob::RealVectorStateSpace> s(si);
     s[0] = start.x();
     s[1] = start.y();
-    pdef->addStartState(s);
-    pdef->setGoal(std::make_shared<ExactGoal>(si, grid, goal, goal_radius));
+    ob::ScopedState<ob::RealVectorStateSpace> g(si);
+    g[0] = goal.x();
+    g[1] = goal.y();
+    // What SimpleSetup::setStartAndGoalStates(start, goal) does, without a SimpleSetup.
+    pdef->setStartAndGoalStates(s.get(), g.get(), exact_goal_threshold());
     pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
     return pdef;
 }
 
-Points2 solution_points(const ompl::geometric::PathGeometric& path, const Vector2& goal) {
+Points2 solution_points(const ompl::geometric::PathGeometric& path) {
     const std::size_t n = path.getStateCount();
-    const bool ends_at_goal = n > 0 && point_of(path.getState(n - 1)) == goal;
-    Points2 p(static_cast<Eigen::Index>(n + (ends_at_goal ? 0 : 1)), 2);
+    Points2 p(static_cast<Eigen::Index>(n), 2);
     for (std::size_t i = 0; i < n; ++i) p.row(static_cast<Eigen::Index>(i)) = point_of(path.getState(i)).transpose();
-    if (!ends_at_goal) p.row(p.rows() - 1) = goal.transpose();
     return p;
 }
 

@@ -12,14 +12,17 @@
 //   an edge is valid when segment_is_free holds both ways, so that it is valid under gridnav's
 //           directed check in whichever direction a planner's path traverses it (RRTConnect's goal
 //           tree is traversed against the direction it was grown in);
-//   the goal is gridnav's: the goal point, reached from any state within the goal radius whose edge
-//           to the goal point is free (ExactGoal); solution_points appends that last edge.
+//   the goal is the goal state itself, as an OMPL user plans to a point (SimpleSetup's
+//           setStartAndGoalStates with its default threshold, machine epsilon): the planners reach it
+//           by sampling it (goal bias, RRTConnect's goal tree, the BIT* family's goal vertex), so
+//           their paths end exactly at the goal and they optimise the whole path, as gridnav's
+//           planners do. No segment is appended afterwards: the length of the path OMPL returns is
+//           the length compared.
 //
 // The grid must outlive every object built on it here.
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
-#include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include <utility>
@@ -50,32 +53,20 @@ private:
     const OccupancyGrid& grid_;
 };
 
-// gridnav's goal: within `radius` of the goal point (inclusive, as gridnav's planner) and with a free
-// edge to it. Sampling the goal (goal bias, RRTConnect's goal tree) gives the goal point itself.
-class ExactGoal : public ompl::base::GoalState {
-public:
-    ExactGoal(const ompl::base::SpaceInformationPtr& si, const OccupancyGrid& grid, const Vector2& goal, double radius);
-
-    bool isSatisfied(const ompl::base::State* st) const override;
-    // distance: set to the Euclidean distance to the goal point when not null.
-    bool isSatisfied(const ompl::base::State* st, double* distance) const override;
-
-private:
-    const OccupancyGrid& grid_;
-    Vector2 goal_;
-};
-
 // The plane of the grid's extent with gridnav's validity checks; set up.
 ompl::base::SpaceInformationPtr make_space_information(const OccupancyGrid& grid);
 
-// One query (world units): the start state, gridnav's goal, and the path-length objective of the
-// RRT* family.
-ompl::base::ProblemDefinitionPtr make_problem(const ompl::base::SpaceInformationPtr& si, const OccupancyGrid& grid,
-                                              const Vector2& start, const Vector2& goal, double goal_radius);
+// The goal threshold: SimpleSetup::setStartAndGoalStates' default, so a state satisfies the goal
+// only when it is the goal state.
+double exact_goal_threshold();
 
-// (K, 2): the path's states, then the goal point unless the path already ends there: the path
-// gridnav's planner would return for the same tree.
-Points2 solution_points(const ompl::geometric::PathGeometric& path, const Vector2& goal);
+// One query (world units): the start state, the exact goal state (an ompl::base::GoalState with
+// exact_goal_threshold()), and the path-length objective of the RRT* family.
+ompl::base::ProblemDefinitionPtr make_problem(const ompl::base::SpaceInformationPtr& si, const Vector2& start,
+                                              const Vector2& goal);
+
+// (K, 2): the path's states as OMPL returns them, nothing added.
+Points2 solution_points(const ompl::geometric::PathGeometric& path);
 
 // Sum of the segment lengths of a (K, 2) polyline; 0 for K < 2.
 double polyline_length(const Points2& p);
