@@ -1,6 +1,7 @@
-"""The planning benchmarks: every planner at its own best setting, gridnav's against OMPL's, on the
-canonical problem, the MovingAI maps and a real ROS map; Python peers; the exact optimum's time and a
-whole Python planning call; OMPL's nearest-neighbour structures and the planners' scaling.
+"""The planning benchmarks: every planner and pipeline at its own best setting, gridnav's against
+OMPL's, on the canonical problem, the MovingAI maps and a real ROS map; Python peers; the exact
+optimum's time and a whole Python planning call; OMPL's nearest-neighbour structures and the planners'
+scaling.
 
 `planning(ctx)` is a section of the report (section_protocol.py): it runs gridnav_plan_bench
 (benchmarks/planning/*.cpp), benchmarks/planning_python.py and benchmarks/planning_peers.py, and
@@ -9,13 +10,16 @@ nested under {"planning": {...}} and the planning targets. Run as a script it pr
 
     python benchmarks/planning_bench.py [--bench-exe build/bench/gridnav_plan_bench] [--docs-dir docs] [--quick]
 
-Why a sweep: a steer distance (OMPL's range) that suits one planner handicaps another (OMPL's default
-range is 0.2 of the map's diagonal, gridnav's 25 cells on the 1000-cell canonical map), so each planner
-runs at each of a few settings on a few seeds, and is then compared at the setting that is best for the
-measure at hand, on more seeds. Every planner gets the same goal bias (0.05), goal region and
-gridnav's exact validity checks (gridnav/ompl_exact_checks.hpp); the planners of one problem run
-interleaved, seed by seed, in one process, so that machine noise hits all of them alike. Read the
-ratios; absolute times are context only.
+The headline is the time to a path within 1 % and within 0.1 % of the optimum (gridnav's exact
+any-angle search), for every planner and every pipeline (a planner, then gridnav's shortcut or OMPL's
+path simplifier), each at its best setting. Each library is set up as its own users set it up: OMPL
+plans to the exact goal state (as SimpleSetup does) and simplifies with its PathSimplifier, on
+gridnav's exact checks (gridnav/ompl_exact_checks.hpp). Why a sweep: a setting that suits one planner
+handicaps another (OMPL's default range is 0.2 of the map's diagonal, gridnav's step 25 cells on the
+1000-cell canonical map), so each planner runs at each of a few steer distances and goal biases on a
+few seeds, and is then compared at the setting best for the measure at hand, on more seeds. The
+planners of one problem run interleaved, seed by seed, in one process, so that machine noise hits all
+of them alike. Read the ratios; absolute times are context only.
 """
 
 from __future__ import annotations
@@ -33,7 +37,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from bench_commands import run_bench, run_json_lines  # noqa: E402
 from bench_statistics import geometric_mean, median, power_law_fit  # noqa: E402
-from planning_plots import plot_convergence, plot_first_solutions, plot_nearest, plot_scaling  # noqa: E402
+from planning_plots import plot_convergence, plot_nearest, plot_scaling, plot_times_per_problem  # noqa: E402
 from report_format import format_number, format_percent, markdown_table  # noqa: E402
 from section_protocol import Context, Section, TargetCheck  # noqa: E402
 
@@ -41,16 +45,16 @@ ROOT = Path(__file__).resolve().parent.parent
 BENCH_DIR = Path(__file__).resolve().parent
 MOVINGAI_DIR = ROOT / "data" / "movingai"
 
-# (map, scenario): each scenario file holds the map's two longest queries (data/movingai).
+# (map, scenario): each scenario file holds the map's two longest queries (data/movingai); the longer
+# (query 1; query 0 is nearly the same) is the problem of each map.
 MOVINGAI = [
     ("arena.map", "arena.map.scen"),
     ("den312d.map", "den312d.map.scen"),
     ("Berlin_0_256.map", "Berlin_0_256.map.scen"),
     ("room-32-32-4.map", "room-32-32-4-even-1.scen"),
 ]
-MOVINGAI_QUERIES = (0, 1)
-MOVINGAI_ANYTIME_QUERY = 1  # the longest query of each map (query 0 is nearly the same): the anytime planners run on it
-MOVINGAI_GOAL_RADIUS = 2.0  # cells, every planner alike (the canonical problem keeps its 10)
+MOVINGAI_QUERY = 1
+MOVINGAI_GOAL_RADIUS = 2.0  # cells: gridnav's goal radius (the canonical problem keeps its 10)
 # gridnav's defaults on a map from a file (gridnav plan --map): the canonical step 25 and goal radius
 # 10 times the map's larger side over 1000 (python/gridnav/pipelines/map_planning.py).
 CANONICAL_STEP, CANONICAL_GOAL_RADIUS, CANONICAL_SIDE = 25.0, 10.0, 1000.0
@@ -59,20 +63,35 @@ CANONICAL_SQUARE = (249.5, 500.5)
 
 # The settings swept: steer distances (OMPL's range) as fractions of the map's diagonal, OMPL's
 # default range being 0.2 of it (OMPL's SelfConfig: 0.2 of the space's maximum extent, which for a
-# rectangle of the plane is its diagonal); the BIT* family has no range, so its samples per batch
-# (OMPL's default 100).
+# rectangle of the plane is its diagonal), plus gridnav's default step; goal biases (both libraries'
+# default 0.05); the BIT* family has no range or goal bias, so its samples per batch (OMPL's default
+# 100). The planners that stop at a first solution cost milliseconds and sweep every fraction; the
+# anytime planners, whose runs last the sweep's budget, sweep fewer.
 FRACTIONS = (0.01, 0.02, 0.05, 0.1, 0.2)
+ANYTIME_FRACTIONS = (0.02, 0.05, 0.1, 0.2)
 OMPL_DEFAULT_FRACTION = 0.2
+GOAL_BIASES = (0.05, 0.2)
+DEFAULT_GOAL_BIAS = 0.05
 BATCHES = (25, 100, 400)
 OMPL_DEFAULT_BATCH = 100
 
-FIRST_PLANNERS = ["gridnav-rrt", "gridnav-rrt-connect", "ompl-rrt", "ompl-rrtconnect"]
-GRIDNAV_FIRST = ["gridnav-rrt", "gridnav-rrt-connect"]
+# The methods compared: a planner, or a pipeline (planner+shortcut, planner+simplify).
+GRIDNAV_FIRST = ["gridnav-rrt", "gridnav-rrt-connect", "gridnav-rrt+shortcut", "gridnav-rrt-connect+shortcut"]
+OMPL_FIRST = ["ompl-rrt", "ompl-rrtconnect", "ompl-rrt+simplify", "ompl-rrtconnect+simplify",
+              "ompl-rrt+simplify-converged", "ompl-rrtconnect+simplify-converged"]
+FIRST_METHODS = GRIDNAV_FIRST + OMPL_FIRST
 GRIDNAV_ANYTIME = ["gridnav-rrt-star", "gridnav-informed-rrt-star"]
 OMPL_ANYTIME = ["ompl-rrtstar", "ompl-informed-rrtstar", "ompl-sorrtstar", "ompl-bitstar", "ompl-abitstar",
                 "ompl-aitstar"]
 ANYTIME_PLANNERS = GRIDNAV_ANYTIME + OMPL_ANYTIME
+# An anytime planner run for T seconds, then post-processed: each side's best anytime planners of the
+# earlier design (gridnav's Informed RRT*; OMPL's InformedRRTstar and BITstar), at the setting chosen
+# for the planner alone, T swept.
+TIMED_PIPELINES = ["gridnav-informed-rrt-star+shortcut", "ompl-informed-rrtstar+simplify",
+                   "ompl-informed-rrtstar+simplify-converged", "ompl-bitstar+simplify-converged"]
+PIPELINE_BUDGETS = (0.01, 0.03, 0.1, 0.3)
 BATCH_PLANNERS = {"ompl-bitstar", "ompl-abitstar", "ompl-aitstar"}
+NO_GOAL_BIAS = BATCH_PLANNERS | {"gridnav-rrt-connect", "ompl-rrtconnect"}
 LABELS = {
     "gridnav-rrt": "gridnav RRT",
     "gridnav-rrt-connect": "gridnav RRT-Connect",
@@ -87,28 +106,37 @@ LABELS = {
     "ompl-abitstar": "OMPL ABITstar",
     "ompl-aitstar": "OMPL AITstar",
 }
+POST_LABELS = {"shortcut": " + shortcut", "simplify": " + PathSimplifier",
+               "simplify-converged": " + PathSimplifier until converged"}
 
-SEEDS = 30  # at the best settings
-SWEEP_SEEDS = 10  # to choose them
-BUDGETS = (0.1, 1.0)  # seconds: the anytime planners' gap after each
+THRESHOLDS = (0.01, 0.001)  # within 1 % and within 0.1 % of the optimum
+SEEDS = 8  # at the best settings
+SWEEP_SEEDS = 3  # to choose them (the first-solution planners and pipelines, which cost milliseconds: 10)
+FIRST_SWEEP_SEEDS = 10
+FIRST_SEEDS = 30
+SWEEP_BUDGET = 0.3  # seconds: the anytime sweep's runs
+BUDGETS = (0.1, 1.0)  # seconds: the anytime planners' gap after each; the second is their whole run
 FIRST_SOLUTION_LIMIT = 1.0  # seconds: a planner that stops at its first solution fails after this
-# At 1 s on the MovingAI queries only gridnav's better anytime planner and OMPL's two best at 0.1 s run
-# (30 runs of 1 s per planner and query are what the run's time allows); on the canonical problem all.
-MOVINGAI_LONG_OMPL = 2
 OPTIMUM_REPEAT = 30
 END_TO_END_CALLS = 300
-TARGET_FIRST_RATIO = 2.0
+TARGET_TIME_RATIO = 2.0
 TARGET_GAP_RATIO = 0.5
 TARGET_ANY_ANGLE_MS = 10.0
 TARGET_END_TO_END_MS = 1.0
 
-# Targets of the earlier design (every planner at one steer distance), which these replace; run_all.py
-# drops their rows from the targets table when this section is rewritten.
+# Targets of earlier designs, which these replace; run_all.py drops their rows from the targets table
+# when this section is rewritten.
 RETIRED_TARGETS = [
     "canonical, gap after 0.1 s: gridnav RRT* <= 1/2 OMPL RRTstar",
     "canonical, gap after 1 s: gridnav RRT* <= 1/2 OMPL RRTstar",
     "MovingAI: gridnav RRT's time to first solution <= 1/3 OMPL RRT's",
     "MovingAI: gridnav RRT's success rate no lower than OMPL RRT's",
+    "planning.fair.first_solution_vs_ompl_rrtconnect: gridnav's fastest planner >= 2x OMPL RRTConnect to a "
+    "first solution, both at their best setting, geometric mean over all queries, success no lower on any",
+    "planning.fair.gap_0.1s_vs_best_ompl: gridnav's best anytime gap / OMPL's best after 0.1 s <= 0.5, both at "
+    "their best setting, canonical and median over the MovingAI queries",
+    "planning.fair.gap_1s_vs_best_ompl: gridnav's best anytime gap / OMPL's best after 1 s <= 0.5, both at "
+    "their best setting, canonical and median over the MovingAI queries",
 ]
 
 NEAREST_SIZES = [1000, 3000, 10000, 30000, 100000]
@@ -127,7 +155,6 @@ class Problem:
     diagonal: float  # of the map's extent, world units: the unit of the steer distances swept
     default_step: float  # gridnav's default steer distance on this map
     kind: str  # "canonical", "movingai" or "willow"
-    anytime: bool = False  # the anytime planners run on it too
     info: dict[str, Any] = field(default_factory=dict)  # the bench's problem line
 
 
@@ -142,45 +169,81 @@ def map_default(side: float, canonical_value: float) -> float:
 
 
 def problems(willow: dict[str, Any], quick: bool) -> list[Problem]:
-    out = [Problem("canonical", {"problem": "canonical"}, math.hypot(1000, 1000), CANONICAL_STEP, "canonical",
-                   anytime=True)]
+    out = [Problem("canonical", {"problem": "canonical"}, math.hypot(1000, 1000), CANONICAL_STEP, "canonical")]
     for map_name, scen_name in MOVINGAI[:1] if quick else MOVINGAI:
         width, height = movingai_size(map_name)
         step = map_default(max(width, height), CANONICAL_STEP)
-        for q in (MOVINGAI_ANYTIME_QUERY,) if quick else MOVINGAI_QUERIES:
-            out.append(Problem(f"{map_name}#{q}", {"map": MOVINGAI_DIR / map_name, "scen": MOVINGAI_DIR / scen_name,
-                                                   "query": q, "step": step, "goal_radius": MOVINGAI_GOAL_RADIUS},
-                               math.hypot(width, height), step, "movingai", anytime=q == MOVINGAI_ANYTIME_QUERY))
+        out.append(Problem(f"{map_name}#{MOVINGAI_QUERY}",
+                           {"map": MOVINGAI_DIR / map_name, "scen": MOVINGAI_DIR / scen_name, "query": MOVINGAI_QUERY,
+                            "step": step, "goal_radius": MOVINGAI_GOAL_RADIUS},
+                           math.hypot(width, height), step, "movingai"))
     side = max(willow["width"], willow["height"])
     step = map_default(side, CANONICAL_STEP)
     out.append(Problem("willow", {"map": willow["map"], "start": willow["start"], "goal": willow["goal"], "step": step,
                                   "goal_radius": map_default(side, CANONICAL_GOAL_RADIUS)},
-                       math.hypot(willow["width"], willow["height"]), step, "willow", anytime=True))
+                       math.hypot(willow["width"], willow["height"]), step, "willow"))
     return out
 
 
-# --- settings -------------------------------------------------------------------------------------
+# --- methods and settings -------------------------------------------------------------------------
 
-def configs(planner: str, p: Problem) -> list[str]:
-    """Every setting swept, as gridnav_plan_bench spells it; the bare name is the planner's default
-    (gridnav: the problem's step; OMPL: its own default, which for a range is the 0.2 of the sweep)."""
+def planner_of(method: str) -> str:
+    """The planner of a method: 'gridnav-rrt-connect+shortcut' -> 'gridnav-rrt-connect'."""
+    return method.split("@")[0].split("+")[0]
+
+
+def post_of(method: str) -> str:
+    """'shortcut', 'simplify' or '' (no post-processing)."""
+    name = method.split("@")[0]
+    return name.split("+")[1] if "+" in name else ""
+
+
+def method_of(config: str) -> str:
+    return config.split("@")[0]
+
+
+def label(method: str) -> str:
+    return LABELS[planner_of(method)] + POST_LABELS.get(post_of(method), "")
+
+
+def is_gridnav(method: str) -> bool:
+    return method.startswith("gridnav-")
+
+
+def configs(method: str, p: Problem, fractions: tuple[float, ...]) -> list[str]:
+    """Every setting swept, as gridnav_plan_bench spells it; the bare name is the method's default
+    (gridnav: the problem's step, goal bias 0.05; OMPL: its own defaults, range 0.2 of the diagonal
+    and goal bias 0.05)."""
+    planner = planner_of(method)
     if planner in BATCH_PLANNERS:
-        return [planner if b == OMPL_DEFAULT_BATCH else f"{planner}@{b}" for b in BATCHES]
-    steps = [planner if f == OMPL_DEFAULT_FRACTION and planner.startswith("ompl-") else f"{planner}@{f * p.diagonal:.9g}"
-             for f in FRACTIONS]
-    return ([planner] if planner.startswith("gridnav-") else []) + steps
+        return [method if b == OMPL_DEFAULT_BATCH else f"{method}@{b}" for b in BATCHES]
+    steps: list[float | None] = [None] + [f * p.diagonal for f in fractions if not
+                                          (planner.startswith("ompl-") and f == OMPL_DEFAULT_FRACTION)]
+    biases = (None,) if planner in NO_GOAL_BIAS else GOAL_BIASES
+    out = []
+    for step in steps:
+        for bias in biases:
+            if step is None and bias in (None, DEFAULT_GOAL_BIAS):
+                out.append(method)
+                continue
+            value = (p.default_step if is_gridnav(method) else OMPL_DEFAULT_FRACTION * p.diagonal) if step is None else step
+            out.append(f"{method}@{value:.9g}" + ("" if bias is None else f":{bias:g}"))
+    return out
 
 
-def default_config(planner: str) -> str:
-    return planner
+def with_method(config: str, method: str) -> str:
+    """The same setting for another method: ('ompl-bitstar@400', 'ompl-bitstar+simplify') -> 'ompl-bitstar+simplify@400'."""
+    _, at, value = config.partition("@")
+    return method + at + value
 
 
 def setting_text(run: dict[str, Any], p: Problem) -> str:
     """A run's setting as the report names it: the steer distance as a fraction of the diagonal (and
-    in cells), or the samples per batch."""
+    in cells) and the goal bias, or the samples per batch."""
     if run["planner"] in BATCH_PLANNERS:
         return f"{run['setting']:g}/batch"
-    return f"{run['setting'] / p.diagonal:.3g} diag ({run['setting']:.3g})"
+    bias = "" if run.get("goal_bias") is None else f", bias {run['goal_bias']:g}"
+    return f"{run['setting'] / p.diagonal:.3g} diag ({run['setting']:.3g}){bias}"
 
 
 # --- runs and their statistics --------------------------------------------------------------------
@@ -195,9 +258,6 @@ class Runs:
     def of(self, config: str) -> list[dict[str, Any]]:
         return [r for r in self.runs if r["config"] == config]
 
-    def merged(self, other: "Runs") -> "Runs":
-        return Runs(self.problem, self.runs + other.runs)
-
 
 # OMPL 1.5.2's AIT* can abort its process on an internal assertion (AITstar.cpp,
 # performForwardSearchIteration). So AIT* runs one seed per process (gridnav_plan_bench --first-seed,
@@ -208,10 +268,11 @@ CRASH_PRONE = ("ompl-aitstar",)
 
 def crashed_run(config: str, problem: str, seed: int, budget: float) -> dict[str, Any]:
     planner, _, value = config.partition("@")
-    return {"kind": "run", "problem": problem, "planner": planner, "config": config,
-            "setting": float(value) if value else float(OMPL_DEFAULT_BATCH), "seed": seed, "solved": False,
-            "path_valid": False, "time_to_first_solution_s": None, "first_length": None, "final_length": None,
-            "iterations": 0, "vertices": 0, "elapsed_s": budget, "setup_s": 0.0, "improvements": [], "crashed": True}
+    return {"kind": "run", "problem": problem, "planner": planner_of(planner), "config": config,
+            "setting": float(value) if value else float(OMPL_DEFAULT_BATCH), "goal_bias": None, "seed": seed,
+            "solved": False, "path_valid": False, "time_to_first_solution_s": None, "first_length": None,
+            "final_length": None, "planner_length": None, "post_s": 0.0, "iterations": 0, "vertices": 0,
+            "elapsed_s": budget, "setup_s": 0.0, "improvements": [], "crashed": True}
 
 
 def compare(exe: Path, p: Problem, config_list: list[str], budget: float, seeds: int) -> Runs:
@@ -219,7 +280,8 @@ def compare(exe: Path, p: Problem, config_list: list[str], budget: float, seeds:
         return run_bench(exe, "compare", **p.options, planners=planners, seeds=count, first_seed=first_seed,
                          first_limit=FIRST_SOLUTION_LIMIT, budget=budget)
 
-    apart = [c for c in config_list if c.split("@")[0] in CRASH_PRONE]
+    config_list = list(dict.fromkeys(config_list))
+    apart = [c for c in config_list if planner_of(c) in CRASH_PRONE]
     together = [c for c in config_list if c not in apart]
     lines = bench(together) if together else []
     problem = lines[0] if lines else None
@@ -235,19 +297,22 @@ def compare(exe: Path, p: Problem, config_list: list[str], budget: float, seeds:
             lines += [line for line in own if line["kind"] == "run"]
     if problem is None:
         problem = run_bench(exe, "compare", **p.options, planners=["gridnav-rrt"], seeds=1)[0]
-    lines = [problem] + [line for line in lines if line["kind"] == "run"]
-    runs = lines[1:]
+    runs = [line for line in lines if line["kind"] == "run"]
     invalid = [r for r in runs if r["solved"] and not r["path_valid"]]
     if invalid:
         raise RuntimeError(f"{len(invalid)} paths fail gridnav's exact check: {invalid[0]}")
     for r in runs:
-        # An anytime run's trace must end at the path it returns: the gaps read from the trace are
-        # those of paths the planner would have returned. AIT* may return one of its exact solutions
-        # that is a little longer than the best it added to the problem definition: its trace is then
-        # capped at the returned length (counted as `capped`), which is what the planner gives its user.
+        if r["planner"].startswith("ompl-") and method_of(r["config"]) == r["config"] and r["planner"] not in BATCH_PLANNERS:
+            if abs(r["setting"] - OMPL_DEFAULT_FRACTION * p.diagonal) > 1e-9 * p.diagonal:
+                raise RuntimeError(f"OMPL's default range {r['setting']} is not {OMPL_DEFAULT_FRACTION} of the diagonal")
+        # An anytime run's trace must end at the path the planner returns (before any post-processing):
+        # the gaps read from the trace are those of paths the planner would have returned. AIT* may
+        # return one of its exact solutions that is a little longer than the best it added to the
+        # problem definition: its trace is then capped at the returned length (counted as `capped`),
+        # which is what the planner gives its user.
         if not (r["solved"] and r["improvements"]):
             continue
-        end, final = r["improvements"][-1][1], r["final_length"]
+        end, final = r["improvements"][-1][1], r["planner_length"]
         if abs(end - final) <= 1e-6 * final:
             continue
         if r["planner"] in BATCH_PLANNERS and end < final:
@@ -255,10 +320,7 @@ def compare(exe: Path, p: Problem, config_list: list[str], budget: float, seeds:
             r["capped"] = True
         else:
             raise RuntimeError(f"{r['config']} on {r['problem']}: trace ends at {end}, path {final}")
-        if r["planner"].startswith("ompl-") and r["config"] == r["planner"] and r["planner"] not in BATCH_PLANNERS:
-            if abs(r["setting"] - OMPL_DEFAULT_FRACTION * p.diagonal) > 1e-9 * p.diagonal:
-                raise RuntimeError(f"OMPL's default range {r['setting']} is not {OMPL_DEFAULT_FRACTION} of the diagonal")
-    return Runs(lines[0], runs)
+    return Runs(problem, runs)
 
 
 def quantile(values: list[float], q: float) -> float:
@@ -299,18 +361,39 @@ def gaps(runs: list[dict[str, Any]], optimum: float, t: float) -> list[float]:
     return [(length_at(r, t) - optimum) / optimum for r in runs]
 
 
-def median_first(runs: list[dict[str, Any]]) -> float:
-    return median([first_time(r) for r in runs])
+def final_gap(r: dict[str, Any], optimum: float) -> float:
+    return (r["final_length"] - optimum) / optimum if r["solved"] else math.inf
 
 
-def best_first_config(sweep: Runs, planner: str, p: Problem) -> str:
-    """The setting with the highest success rate, then the shortest median time to a first solution."""
-    return min(configs(planner, p), key=lambda c: (-success_rate(sweep.of(c)), median_first(sweep.of(c))))
+def reach_time(r: dict[str, Any], optimum: float, within: float) -> float:
+    """Seconds until the run's path was within `within` (0.01: 1 %) of the optimum; inf if never.
+    An anytime planner on its own: the first improvement that short (its trace, timed from the start
+    of solve()/plan()). A planner that stops at its first solution, or any pipeline: the whole timed
+    call, planner and post-processing, if the path it returns is that short."""
+    if not r["solved"]:
+        return math.inf
+    bound = (1 + within) * optimum * (1 + 1e-12)
+    if r["improvements"] and not post_of(r["config"]):
+        return next((t for t, length in r["improvements"] if length <= bound), math.inf)
+    return r["elapsed_s"] if r["final_length"] <= bound else math.inf
 
 
-def best_anytime_config(sweep: Runs, planner: str, p: Problem, optimum: float, t: float) -> str:
-    """The setting with the smallest median gap after t seconds."""
-    return min(configs(planner, p), key=lambda c: median(gaps(sweep.of(c), optimum, t)))
+def reach_times(runs: list[dict[str, Any]], optimum: float, within: float) -> list[float]:
+    return [reach_time(r, optimum, within) for r in runs]
+
+
+def reached(runs: list[dict[str, Any]], optimum: float, within: float) -> float:
+    """The share of runs that got within `within` of the optimum."""
+    times = reach_times(runs, optimum, within)
+    return sum(math.isfinite(t) for t in times) / len(times) if times else math.nan
+
+
+def time_key(runs: list[dict[str, Any]], optimum: float) -> tuple[float, ...]:
+    """What the best setting for the time measures minimises: the median time to 0.1 %, then to 1 %
+    (failures infinite: the time by which half the runs got there), then the median gap of the
+    returned path."""
+    return (*(median(reach_times(runs, optimum, w)) for w in reversed(THRESHOLDS)),
+            median([final_gap(r, optimum) for r in runs]))
 
 
 def canonical_reference(problem: dict[str, Any]) -> float:
@@ -325,76 +408,168 @@ def canonical_reference(problem: dict[str, Any]) -> float:
 
 @dataclass
 class ProblemResult:
-    """One problem's sweep, the settings chosen from it and the runs at those settings."""
+    """One problem's sweeps, the settings chosen from them and the runs at those settings."""
 
     p: Problem
     optimum: float
-    first_sweep: Runs
-    first_best: dict[str, str]  # planner -> config
-    first_final: Runs
-    anytime_sweep: Runs | None = None
-    anytime_best: dict[str, str] = field(default_factory=dict)
-    anytime_final: dict[float, Runs] = field(default_factory=dict)  # budget -> runs at the chosen settings
+    sweeps: list[Runs] = field(default_factory=list)  # every sweep's runs (defaults are read from here)
+    # method -> its chosen config, and the runs at it (the measured ones): for the time measures
+    # (every method), and for the gap after the short budget (the anytime planners).
+    best: dict[str, str] = field(default_factory=dict)
+    final: dict[str, list[dict[str, Any]]] = field(default_factory=dict)
+    best_short: dict[str, str] = field(default_factory=dict)
+    final_short: dict[str, list[dict[str, Any]]] = field(default_factory=dict)
+    timed_best: dict[str, float] = field(default_factory=dict)  # a timed pipeline's chosen T
 
-    def final_runs(self, planner: str, t: float) -> list[dict[str, Any]]:
-        """The runs at the planner's chosen setting that lasted at least t seconds (the shortest such
-        budget that ran it): [] where it did not run that long."""
-        cfg = self.anytime_best[planner]
-        for b in sorted(self.anytime_final):
-            if b >= t and self.anytime_final[b].of(cfg):
-                return self.anytime_final[b].of(cfg)
-        return []
+    def sweep_runs(self, config: str) -> list[dict[str, Any]]:
+        return [r for s in self.sweeps for r in s.of(config)]
 
-    def final_gap(self, planner: str, t: float) -> float:
-        runs = self.final_runs(planner, t)
-        return median(gaps(runs, self.optimum, t)) if runs else math.nan
+    def gap(self, planner: str, t: float) -> float:
+        """An anytime planner's median gap after t, at the setting chosen for t."""
+        runs = self.final_short.get(planner) if t < BUDGETS[-1] else None
+        runs = runs or self.final[planner]
+        return median(gaps(runs, self.optimum, t))
+
+    def all_runs(self) -> list[dict[str, Any]]:
+        seen: dict[int, dict[str, Any]] = {}
+        for runs in [*(s.runs for s in self.sweeps), *self.final.values(), *self.final_short.values()]:
+            for r in runs:
+                seen[id(r)] = r
+        return list(seen.values())
 
 
-def run_problem(exe: Path, p: Problem, budgets: tuple[float, ...], sweep_seeds: int, seeds: int,
+def run_problem(exe: Path, p: Problem, sweep_seeds: int, seeds: int, first_sweep_seeds: int, first_seeds: int,
+                sweep_budget: float, budgets: tuple[float, ...], pipeline_budgets: tuple[float, ...],
                 log: Any) -> ProblemResult:
     optimum = run_bench(exe, "optimum", **p.options)[0]["length"]
-    log(f"  {p.name}: first-solution sweep")
-    first_configs = [c for planner in FIRST_PLANNERS for c in configs(planner, p)]
-    first_sweep = compare(exe, p, first_configs, budgets[0], sweep_seeds)
-    p.info = first_sweep.problem
-    first_best = {planner: best_first_config(first_sweep, planner, p) for planner in FIRST_PLANNERS}
-    first_final = compare(exe, p, list(first_best.values()), budgets[0], seeds)
-    result = ProblemResult(p, optimum, first_sweep, first_best, first_final)
-    if not p.anytime:
-        return result
+    result = ProblemResult(p, optimum)
     short, long = budgets
-    log(f"  {p.name}: anytime sweep at {short:g} s")
-    anytime_configs = [c for planner in ANYTIME_PLANNERS for c in configs(planner, p)]
-    sweep = compare(exe, p, anytime_configs, short, sweep_seeds)
-    result.anytime_sweep = sweep
-    result.anytime_best = {planner: best_anytime_config(sweep, planner, p, optimum, short) for planner in ANYTIME_PLANNERS}
-    best = list(result.anytime_best.values())
-    if p.kind == "canonical":
-        log(f"  {p.name}: every anytime planner at its chosen setting, {long:g} s")
-        result.anytime_final[long] = compare(exe, p, best, long, seeds)
-        return result
-    log(f"  {p.name}: every anytime planner at its chosen setting, {short:g} s")
-    result.anytime_final[short] = compare(exe, p, best, short, seeds)
-    if p.kind == "movingai":
-        g = min(GRIDNAV_ANYTIME, key=lambda planner: result.final_gap(planner, short))
-        o = sorted(OMPL_ANYTIME, key=lambda planner: result.final_gap(planner, short))[:MOVINGAI_LONG_OMPL]
-        log(f"  {p.name}: {', '.join([g, *o])} at {long:g} s")
-        result.anytime_final[long] = compare(exe, p, [result.anytime_best[x] for x in [g, *o]], long, seeds)
+
+    log(f"  {p.name}: first-solution planners and their pipelines, sweep")
+    sweep = compare(exe, p, [c for m in FIRST_METHODS for c in configs(m, p, FRACTIONS)], long, first_sweep_seeds)
+    p.info = sweep.problem
+    result.sweeps.append(sweep)
+    chosen = {m: min(configs(m, p, FRACTIONS), key=lambda c: time_key(sweep.of(c), optimum)) for m in FIRST_METHODS}
+    final = compare(exe, p, list(chosen.values()), long, first_seeds)
+    for m, c in chosen.items():
+        result.best[m], result.final[m] = c, final.of(c)
+
+    log(f"  {p.name}: anytime sweep, {sweep_budget:g} s")
+    sweep = compare(exe, p, [c for m in ANYTIME_PLANNERS for c in configs(m, p, ANYTIME_FRACTIONS)], sweep_budget,
+                    sweep_seeds)
+    result.sweeps.append(sweep)
+    for m in ANYTIME_PLANNERS:
+        options = configs(m, p, ANYTIME_FRACTIONS)
+        # The long measures (the times to 1 % and 0.1 %, the gap after the long budget) by what the
+        # sweep's runs reached; the gap after the short budget by that gap.
+        result.best[m] = min(options, key=lambda c: time_key([{**r, "final_length": length_at(r, sweep_budget)}
+                                                                for r in sweep.of(c)], optimum))
+        result.best_short[m] = min(options, key=lambda c: median(gaps(sweep.of(c), optimum, short)))
+    log(f"  {p.name}: every anytime planner at its chosen setting, {long:g} s")
+    final = compare(exe, p, [result.best[m] for m in ANYTIME_PLANNERS], long, seeds)
+    for m in ANYTIME_PLANNERS:
+        result.final[m] = final.of(result.best[m])
+    shorts = [result.best_short[m] for m in ANYTIME_PLANNERS if result.best_short[m] != result.best[m]]
+    if shorts:
+        log(f"  {p.name}: the settings chosen for {short:g} s, {short:g} s")
+        final = compare(exe, p, shorts, short, seeds)
+        for m in ANYTIME_PLANNERS:
+            if result.best_short[m] != result.best[m]:
+                result.final_short[m] = final.of(result.best_short[m])
+
+    log(f"  {p.name}: anytime planner for T, then post-processed, T swept")
+    timed_sweep: dict[float, Runs] = {}
+    timed = [with_method(result.best[planner_of(m)], m) for m in TIMED_PIPELINES]
+    for t in pipeline_budgets:
+        timed_sweep[t] = compare(exe, p, timed, t, sweep_seeds)
+        result.sweeps.append(timed_sweep[t])
+    for m, c in zip(TIMED_PIPELINES, timed):
+        result.timed_best[m] = min(pipeline_budgets, key=lambda t: time_key(timed_sweep[t].of(c), optimum))
+        result.best[m] = c
+    for t in sorted(set(result.timed_best.values())):
+        chosen_here = [c for m, c in zip(TIMED_PIPELINES, timed) if result.timed_best[m] == t]
+        final = compare(exe, p, chosen_here, t, seeds)
+        for m, c in zip(TIMED_PIPELINES, timed):
+            if result.timed_best[m] == t:
+                result.final[m] = final.of(c)
     return result
-
-
-def all_runs(pr: ProblemResult) -> list[dict[str, Any]]:
-    out = pr.first_sweep.runs + pr.first_final.runs
-    if pr.anytime_sweep:
-        out += pr.anytime_sweep.runs + [r for runs in pr.anytime_final.values() for r in runs.runs]
-    return out
 
 
 def check_optimum(pr: ProblemResult) -> None:
     """No planner may beat the optimum: a shorter path would prove the visibility graph wrong."""
-    shortest = min((r["final_length"] for r in all_runs(pr) if r["solved"]), default=math.inf)
+    shortest = min((r["final_length"] for r in pr.all_runs() if r["solved"]), default=math.inf)
     if shortest < pr.optimum * (1 - 1e-9):
         raise RuntimeError(f"{pr.p.name}: a path of {shortest} beats the optimum {pr.optimum}")
+
+
+def default_config(method: str) -> str:
+    return method
+
+
+def methods(side: str) -> list[str]:
+    """Every method of one side ('gridnav' or 'ompl'), in the tables' order."""
+    all_methods = FIRST_METHODS + ANYTIME_PLANNERS + TIMED_PIPELINES
+    return [m for m in all_methods if m.startswith(side + "-")]
+
+
+def best_method(pr: ProblemResult, side: str, within: float) -> tuple[str, float]:
+    """The side's method with the shortest median time to within `within` at its chosen setting
+    (failures infinite), and that time."""
+    times = {m: median(reach_times(pr.final[m], pr.optimum, within)) for m in methods(side)}
+    m = min(times, key=lambda k: (times[k], median([final_gap(r, pr.optimum) for r in pr.final[k]])))
+    return m, times[m]
+
+
+def best_default(pr: ProblemResult, side: str, within: float) -> tuple[str, float]:
+    """The same at every method's defaults, from the sweeps' runs (the timed pipelines have no
+    default T and are left out)."""
+    times = {m: median(reach_times(pr.sweep_runs(default_config(m)), pr.optimum, within))
+             for m in methods(side) if m not in TIMED_PIPELINES}
+    m = min(times, key=times.get)
+    return m, times[m]
+
+
+def longest_run(pr: ProblemResult, side: str) -> float:
+    """The longest time any of the side's measured runs had: a side that never got there would have
+    needed more than this."""
+    return max(r["elapsed_s"] for m in methods(side) for r in pr.final[m])
+
+
+def time_ratio(pr: ProblemResult, within: float, pick: Any = best_method) -> dict[str, Any]:
+    """OMPL's best time / gridnav's best time. Where one side never got there in half its runs, its
+    time is bounded by its longest run and the ratio is a bound: 'at least' (OMPL never) or 'at most'
+    (gridnav never); neither: no ratio."""
+    g, g_t = pick(pr, "gridnav", within)
+    o, o_t = pick(pr, "ompl", within)
+    bound = ""
+    if math.isinf(g_t) and math.isinf(o_t):
+        ratio = math.nan
+    elif math.isinf(o_t):
+        ratio, bound = longest_run(pr, "ompl") / g_t, "at least"
+    elif math.isinf(g_t):
+        ratio, bound = o_t / longest_run(pr, "gridnav"), "at most"
+    else:
+        ratio = o_t / g_t
+    return {"ratio": ratio, "bound": bound, "gridnav_method": g, "gridnav_s": g_t, "ompl_method": o, "ompl_s": o_t}
+
+
+def mean_ratio(entries: list[dict[str, Any]]) -> dict[str, Any]:
+    """The geometric mean of the ratios that exist; a bound in one direction only carries over."""
+    usable = [e for e in entries if math.isfinite(e["ratio"]) and e["ratio"] > 0]
+    bounds = {e["bound"] for e in usable} - {""}
+    return {"ratio": geometric_mean([e["ratio"] for e in usable]) if usable else math.nan,
+            "bound": bounds.pop() if len(bounds) == 1 else ("mixed bounds" if bounds else ""),
+            "problems": len(usable), "of": len(entries)}
+
+
+def ratio_text(entry: dict[str, Any]) -> str:
+    if math.isnan(entry["ratio"]):
+        return "- (neither side)"
+    return (entry["bound"] + " " if entry["bound"] else "") + f"{format_number(entry['ratio'])}x"
+
+
+def ms_text(seconds: float) -> str:
+    return "never" if math.isinf(seconds) else format_number(1e3 * seconds)
 
 
 def optimum_table(results: list[ProblemResult], canonical_by_hand: float) -> str:
@@ -416,62 +591,78 @@ def optimum_table(results: list[ProblemResult], canonical_by_hand: float) -> str
                            "any-angle optimum", "reference"], rows)
 
 
-def first_solution_analysis(results: list[ProblemResult]) -> tuple[str, dict[str, Any], str, list[str]]:
-    """The first-solution table, the headline figures, gridnav's fastest planner and the queries where
-    its success rate is below OMPL RRTConnect's."""
-    rows = []
-    ratios: dict[str, list[float]] = {g: [] for g in GRIDNAV_FIRST}
-    per_query: dict[str, dict[str, Any]] = {}
-    for pr in results:
-        base = median_first(pr.first_final.of(pr.first_best["ompl-rrtconnect"]))
-        for planner in FIRST_PLANNERS:
-            d_runs = pr.first_sweep.of(default_config(planner))
-            b_runs = pr.first_final.of(pr.first_best[planner])
-            t = median_first(b_runs)
-            if planner in ratios:
-                ratios[planner].append(base / t)
-            rows.append([pr.p.name, LABELS[planner], setting_text(d_runs[0], pr.p),
-                         format_number(1e3 * median_first(d_runs)), f"{success_rate(d_runs):.0%}",
-                         setting_text(b_runs[0], pr.p), spread([first_time(r) for r in b_runs], 1e3),
-                         f"{success_rate(b_runs):.0%}", format_number(base / t)])
-    fastest = max(GRIDNAV_FIRST, key=lambda g: geometric_mean(ratios[g]))
-    worse = []
-    for pr, ratio in zip(results, ratios[fastest]):
-        mine = success_rate(pr.first_final.of(pr.first_best[fastest]))
-        theirs = success_rate(pr.first_final.of(pr.first_best["ompl-rrtconnect"]))
-        if mine < theirs:
-            worse.append(pr.p.name)
-        per_query[pr.p.name] = {"ratio": ratio, "success": mine, "ompl_rrtconnect_success": theirs,
-                                "gridnav_setting": pr.first_final.of(pr.first_best[fastest])[0]["setting"],
-                                "ompl_rrtconnect_setting": pr.first_final.of(pr.first_best["ompl-rrtconnect"])[0]["setting"]}
-    headline = {"first_solution_vs_ompl_rrtconnect": geometric_mean(ratios[fastest]),
-                "first_solution_vs_ompl_rrtconnect_min": min(ratios[fastest]),
-                "first_solution_planner": fastest,
-                "first_solution_vs_ompl_rrtconnect_by_planner": {g: geometric_mean(v) for g, v in ratios.items()},
-                "first_solution_queries": per_query}
-    header = ["query", "planner", "default setting", "default: median ms (sweep)", "success",
-              "best setting", "best: median ms [IQR]", "success", "OMPL RRTConnect (best) / this"]
-    return markdown_table(header, rows), headline, fastest, worse
 
 
-def anytime_table(results: list[ProblemResult], budgets: tuple[float, ...]) -> str:
+def time_table(pr: ProblemResult) -> str:
+    """Every method on one problem: its default and best settings, and how soon it got within 1 % and
+    0.1 % of the optimum."""
     rows = []
-    short = budgets[0]
+    for m in methods("gridnav") + methods("ompl"):
+        runs = pr.final[m]
+        setting = setting_text(runs[0], pr.p)
+        if m in TIMED_PIPELINES:
+            setting += f", then {pr.timed_best[m]:g} s"
+            default = "-"
+        else:
+            default = ms_text(median(reach_times(pr.sweep_runs(default_config(m)), pr.optimum, THRESHOLDS[-1])))
+        cells = []
+        for w in THRESHOLDS:
+            times = reach_times(runs, pr.optimum, w)
+            cells += [f"{reached(runs, pr.optimum, w):.0%}",
+                      "never" if math.isinf(median(times)) else spread(times, 1e3)]
+        rows.append([label(m), default, setting, *cells, format_percent(median([final_gap(r, pr.optimum) for r in runs]))])
+    return markdown_table(["method", "default: median ms to 0.1 % (sweep)", "best setting", "within 1 %",
+                           "ms to 1 %, median [IQR]", "within 0.1 %", "ms to 0.1 %, median [IQR]",
+                           "median gap at the end"], rows)
+
+
+def headline_table(results: list[ProblemResult], entries: dict[str, dict[str, dict[str, Any]]]) -> str:
+    rows = []
     for pr in results:
-        if not pr.p.anytime:
-            continue
+        row = [pr.p.name]
+        for w in THRESHOLDS:
+            e = entries[pr.p.name][pct_key(w)]
+            row += [f"{label(e['gridnav_method'])}: {ms_text(e['gridnav_s'])}",
+                    f"{label(e['ompl_method'])}: {ms_text(e['ompl_s'])}", ratio_text(e)]
+        rows.append(row)
+    return markdown_table(["problem", "gridnav's best to 1 % (median ms)", "OMPL's best to 1 %", "OMPL / gridnav",
+                           "gridnav's best to 0.1 % (median ms)", "OMPL's best to 0.1 %", "OMPL / gridnav"], rows)
+
+
+def defaults_table(results: list[ProblemResult], entries: dict[str, dict[str, dict[str, Any]]]) -> str:
+    rows = []
+    for pr in results:
+        row = [pr.p.name]
+        for w in THRESHOLDS:
+            e = entries[pr.p.name][pct_key(w)]
+            row += [f"{label(e['gridnav_method'])}: {ms_text(e['gridnav_s'])}",
+                    f"{label(e['ompl_method'])}: {ms_text(e['ompl_s'])}", ratio_text(e)]
+        rows.append(row)
+    return markdown_table(["problem", "gridnav at defaults, to 1 %", "OMPL at defaults, to 1 %", "OMPL / gridnav",
+                           "gridnav at defaults, to 0.1 %", "OMPL at defaults, to 0.1 %", "OMPL / gridnav"], rows)
+
+
+def pct_key(within: float) -> str:
+    """0.01 -> '1pct', 0.001 -> '0.1pct'."""
+    return f"{100 * within:g}pct"
+
+
+def anytime_table(results: list[ProblemResult], budgets: tuple[float, ...], sweep_budget: float) -> str:
+    rows = []
+    short, long = budgets
+    for pr in results:
         for planner in ANYTIME_PLANNERS:
-            d_runs = pr.anytime_sweep.of(default_config(planner))
-            b_runs = pr.final_runs(planner, short)
-            cells = []
-            for t in budgets:
-                runs = pr.final_runs(planner, t)
-                cells.append(spread(gaps(runs, pr.optimum, t), 100, 3) if runs else "-")
+            d_runs = pr.sweep_runs(default_config(planner))
+            b_runs = pr.final[planner]
+            short_runs = pr.final_short.get(planner) or b_runs
             rows.append([pr.p.name, LABELS[planner], setting_text(d_runs[0], pr.p),
-                         format_percent(median(gaps(d_runs, pr.optimum, short))), setting_text(b_runs[0], pr.p),
-                         format_number(1e3 * median_first(b_runs)), *cells])
-    header = ["problem", "planner", "default setting", f"default: gap after {short:g} s (sweep)", "best setting",
-              "first solution (ms)", *(f"gap after {t:g} s, % [IQR]" for t in budgets)]
+                         format_percent(median(gaps(d_runs, pr.optimum, short))),
+                         setting_text(short_runs[0], pr.p), spread(gaps(short_runs, pr.optimum, short), 100, 3),
+                         setting_text(b_runs[0], pr.p), format_number(1e3 * median([first_time(r) for r in b_runs])),
+                         spread(gaps(b_runs, pr.optimum, long), 100, 3)])
+    header = ["problem", "planner", "default setting", f"default: gap after {short:g} s (sweep)",
+              f"best setting for {short:g} s", f"gap after {short:g} s, % [IQR]",
+              f"best setting for {long:g} s", "first solution (ms)", f"gap after {long:g} s, % [IQR]"]
     return markdown_table(header, rows)
 
 
@@ -481,16 +672,10 @@ def best_against_best(results: list[ProblemResult], budgets: tuple[float, ...]) 
     rows = []
     per_problem: dict[str, dict[str, Any]] = {}
     for pr in results:
-        if not pr.p.anytime:
-            continue
         entry: dict[str, Any] = {}
         for t in budgets:
-            g_gaps = {x: pr.final_gap(x, t) for x in GRIDNAV_ANYTIME}
-            o_gaps = {x: pr.final_gap(x, t) for x in OMPL_ANYTIME}
-            g_gaps = {k: v for k, v in g_gaps.items() if not math.isnan(v)}
-            o_gaps = {k: v for k, v in o_gaps.items() if not math.isnan(v)}
-            if not g_gaps or not o_gaps:
-                continue
+            g_gaps = {x: pr.gap(x, t) for x in GRIDNAV_ANYTIME}
+            o_gaps = {x: pr.gap(x, t) for x in OMPL_ANYTIME}
             g = min(g_gaps, key=g_gaps.get)
             o = min(o_gaps, key=o_gaps.get)
             ratio = g_gaps[g] / o_gaps[o] if o_gaps[o] > 0 and math.isfinite(o_gaps[o]) else (
@@ -498,29 +683,18 @@ def best_against_best(results: list[ProblemResult], budgets: tuple[float, ...]) 
             entry[f"{t:g}s"] = {"ratio": ratio, "gridnav_planner": g, "gridnav_gap": g_gaps[g], "ompl_planner": o,
                                 "ompl_gap": o_gaps[o], "gaps": {**g_gaps, **o_gaps}}
             rows.append([pr.p.name, f"{t:g} s", f"{LABELS[g]}: {format_percent(g_gaps[g])}",
-                         f"{LABELS[o]}: {format_percent(o_gaps[o])}", format_number(ratio),
-                         f"{len(o_gaps)} of {len(OMPL_ANYTIME)}"])
+                         f"{LABELS[o]}: {format_percent(o_gaps[o])}", format_number(ratio)])
         per_problem[pr.p.name] = entry
     return markdown_table(["problem", "time", "gridnav's best (median gap)", "OMPL's best (median gap)",
-                           "gridnav / OMPL", "OMPL planners run this long"], rows), per_problem
+                           "gridnav / OMPL"], rows), per_problem
 
 
-def sweep_cost(results: list[ProblemResult]) -> tuple[dict[str, float], dict[str, int]]:
-    seconds = {"first-solution sweep": 0.0, "first solution, best settings": 0.0, "anytime sweep": 0.0,
-               "anytime, best settings": 0.0}
-    counts = dict.fromkeys(seconds, 0)
-    for pr in results:
-        stages = [("first-solution sweep", pr.first_sweep), ("first solution, best settings", pr.first_final)]
-        if pr.anytime_sweep:
-            stages.append(("anytime sweep", pr.anytime_sweep))
-            stages += [("anytime, best settings", runs) for runs in pr.anytime_final.values()]
-        for name, runs in stages:
-            seconds[name] += sum(r["elapsed_s"] for r in runs.runs)
-            counts[name] += len(runs.runs)
-    return seconds, counts
+def sweep_cost(results: list[ProblemResult]) -> tuple[float, int]:
+    runs = [r for pr in results for r in pr.all_runs()]
+    return sum(r["elapsed_s"] for r in runs), len(runs)
 
 
-def peers_section(lines: list[dict[str, Any]], canon: ProblemResult, budgets: tuple[float, ...]) -> tuple[str, dict[str, Any]]:
+def peers_section(lines: list[dict[str, Any]], canon: ProblemResult) -> tuple[str, dict[str, Any]]:
     """The Python peers' lines (planning_peers.py) beside gridnav's C++ figures on the canonical problem."""
     missing = [f"`{line['package']}` ({line['error']})" for line in lines if line["kind"] == "peer_missing"]
     versions = {line["package"]: line["version"] for line in lines if line["kind"] == "peer_version"}
@@ -541,7 +715,7 @@ def peers_section(lines: list[dict[str, Any]], canon: ProblemResult, budgets: tu
                 data.setdefault(planner, {})[f"gap_{budget:g}s"] = median(g)
             rows.append([planner, f"{runs[0]['setting'] / canon.p.diagonal:.3g} diag", str(len(runs)),
                          f"{solved} / {len(runs)}", f"{valid} / {solved}", measure])
-    g_first = median_first(canon.first_final.of(canon.first_best["gridnav-rrt-connect"]))
+    g_first = median([first_time(r) for r in canon.final["gridnav-rrt-connect"]])
     table = markdown_table(["peer (Python)", "best setting", "runs", "solved", "exact-valid paths", "median [IQR]"], rows)
     note = ("" if not missing else "Not run: " + "; ".join(missing) + ".\n\n")
     version_note = ", ".join(f"`{k}` {v}" for k, v in versions.items())
@@ -578,20 +752,24 @@ def run_python_step(python: Path, *args: str) -> list[dict[str, Any]]:
 
 
 def planning(ctx: Context) -> Section:
-    """Every planner at its default and at its best setting on every problem; Python peers; the exact
-    optimum's time; a whole Python call; nearest neighbours; scaling. The quick run (seconds, for
-    development) takes 2 sweep seeds, 3 final seeds, budgets of 0.01 and 0.05 s, one MovingAI map."""
+    """Every planner and pipeline at its default and at its best setting on every problem; Python
+    peers; the exact optimum's time; a whole Python call; nearest neighbours; scaling. The quick run
+    (for development) takes 2 sweep seeds, 3 final seeds, short budgets, one MovingAI map."""
     started = time.monotonic()
     ctx.log("planning")
     exe, docs_dir = ctx.plan_bench_exe, ctx.out_dir
     docs_dir.mkdir(parents=True, exist_ok=True)
     quick = ctx.quick
-    sweep_seeds, seeds = (2, 3) if quick else (SWEEP_SEEDS, SEEDS)
+    sweep_seeds, seeds, first_sweep_seeds, first_seeds = (2, 3, 2, 3) if quick else (
+        SWEEP_SEEDS, SEEDS, FIRST_SWEEP_SEEDS, FIRST_SEEDS)
     budgets = (0.01, 0.05) if quick else BUDGETS
+    sweep_budget = 0.02 if quick else SWEEP_BUDGET
+    pipeline_budgets = (0.01, 0.03) if quick else PIPELINE_BUDGETS
     with tempfile.TemporaryDirectory() as tmp:
         willow = run_python_step(ctx.python, "planning_python.py", "export-willow", tmp)[0]
         problem_list = problems(willow, quick)
-        results = [run_problem(exe, p, budgets, sweep_seeds, seeds, ctx.log) for p in problem_list]
+        results = [run_problem(exe, p, sweep_seeds, seeds, first_sweep_seeds, first_seeds, sweep_budget, budgets,
+                               pipeline_budgets, ctx.log) for p in problem_list]
         willow_result = next(pr for pr in results if pr.p.kind == "willow")
         willow_cells_check = abs(willow_result.optimum * willow["resolution"] - willow["optimum_m"])
         if willow_cells_check > 1e-6 * willow["optimum_m"]:
@@ -623,57 +801,71 @@ def planning(ctx: Context) -> Section:
     scaling_iterations = SCALING_ITERATIONS[:3] if quick else SCALING_ITERATIONS
     scaling = run_bench(exe, "scaling", iterations=scaling_iterations, seeds=SCALING_SEEDS)
 
-    first_md, first_headline, fastest, worse = first_solution_analysis(results)
-    anytime_md = anytime_table(results, budgets)
+    # The headline: time to within 1 % and 0.1 %, best against best and at the defaults.
+    entries = {pr.p.name: {pct_key(w): time_ratio(pr, w) for w in THRESHOLDS} for pr in results}
+    default_entries = {pr.p.name: {pct_key(w): time_ratio(pr, w, best_default) for w in THRESHOLDS} for pr in results}
+    means = {pct_key(w): mean_ratio([entries[pr.p.name][pct_key(w)] for pr in results]) for w in THRESHOLDS}
+    default_means = {pct_key(w): mean_ratio([default_entries[pr.p.name][pct_key(w)] for pr in results])
+                     for w in THRESHOLDS}
+    time_md = "\n\n".join(f"**{pr.p.name}** (optimum {pr.optimum:.4f})\n\n{time_table(pr)}" for pr in results)
+    anytime_md = anytime_table(results, budgets, sweep_budget)
     bab_md, bab = best_against_best(results, budgets)
-    peers_md, peers_data = peers_section(peer_lines, canon, budgets)
-    seconds, counts = sweep_cost(results)
+    peers_md, peers_data = peers_section(peer_lines, canon)
+    planner_seconds, run_count = sweep_cost(results)
     scaling_names = {"rrt": "gridnav RRT", "rrt-star": "gridnav RRT*"}
     scaling_times = {scaling_names[planner]: scaling_medians(scaling, planner) for planner in scaling_names}
     radius_note = ", ".join(f"{r['near_radius']:.3g} at {r['size']:,} vertices"
                             for r in nearest if r["structure"] == "gnat")
 
-    # Figures: the canonical convergence of every anytime planner at its chosen setting (its 1 s runs),
-    # and the time to a first solution of every first-solution planner at its best, per query.
+    # Figures: the canonical convergence of every anytime planner at its chosen setting (its long
+    # runs), and each side's best time to 1 % and to 0.1 %, per problem.
     times = [10 ** (k / 20) for k in range(-80, 1)]  # 1e-4 .. 1 s
     curves = {}
     for planner in ANYTIME_PLANNERS:
-        runs = canon.final_runs(planner, budgets[-1])
+        runs = canon.final[planner]
         curves[f"{LABELS[planner]} ({setting_text(runs[0], canon.p)})"] = (
             times, [median(gaps(runs, canon.optimum, t)) for t in times])
     plot_convergence(curves, budgets, docs_dir / "performance_planning_convergence.png")
-    plot_first_solutions([(pr.p.name, {LABELS[planner]: [first_time(r) for r in pr.first_final.of(pr.first_best[planner])]
-                                       for planner in FIRST_PLANNERS}) for pr in results],
-                         docs_dir / "performance_planning_first_solution.png")
+    per_problem_times = []
+    for pr in results:
+        box: dict[str, list[float]] = {}
+        for w in THRESHOLDS:
+            e = entries[pr.p.name][pct_key(w)]
+            for side in ("gridnav", "ompl"):
+                box[f"{'gridnav' if side == 'gridnav' else 'OMPL'}'s best, to {100 * w:g} %"] = reach_times(
+                    pr.final[e[f"{side}_method"]], pr.optimum, w)
+        per_problem_times.append((pr.p.name, box))
+    plot_times_per_problem(per_problem_times, "time to a path that close to the optimum (s)",
+                           docs_dir / "performance_planning_time_to_optimum.png")
     plot_nearest(nearest, docs_dir / "performance_planning_nearest.png")
     plot_scaling(scaling_times, docs_dir / "performance_planning_scaling.png")
 
     # Targets.
     short_key, long_key = (f"{t:g}s" for t in budgets)
-    movingai = [pr.p.name for pr in results if pr.p.kind == "movingai" and pr.p.anytime]
+    movingai = [pr.p.name for pr in results if pr.p.kind == "movingai"]
 
     def gap_ratio(problem: str, key: str) -> float:
         return bab.get(problem, {}).get(key, {}).get("ratio", math.nan)
 
     gap_targets = {}
     for key in (short_key, long_key):
-        canonical_ratio = gap_ratio("canonical", key)
         movingai_ratios = [gap_ratio(q, key) for q in movingai]
-        gap_targets[key] = {"canonical": canonical_ratio, "movingai_median": median(movingai_ratios),
-                            "movingai": dict(zip(movingai, movingai_ratios)),
-                            "willow": gap_ratio("willow", key)}
-    first_ratio = first_headline["first_solution_vs_ompl_rrtconnect"]
+        gap_targets[key] = {"canonical": gap_ratio("canonical", key), "movingai_median": median(movingai_ratios),
+                            "movingai": dict(zip(movingai, movingai_ratios)), "willow": gap_ratio("willow", key)}
+    headline = means[pct_key(THRESHOLDS[-1])]
     fair = {
-        "first_solution_vs_ompl_rrtconnect": first_ratio,
-        "first_solution": first_headline,
+        **{f"time_to_{pct_key(w)}_vs_best_ompl": means[pct_key(w)]["ratio"] for w in THRESHOLDS},
+        "time_to": {"best": means, "defaults": default_means, "problems": entries, "problems_defaults": default_entries},
         **{f"gap_{key}_vs_best_ompl": gap_targets[key] for key in (short_key, long_key)},
         "anytime": bab,
-        "sweep": {"fractions_of_diagonal": list(FRACTIONS), "batches": list(BATCHES), "sweep_seeds": sweep_seeds,
-                  "seeds": seeds, "planner_seconds": seconds, "runs": counts,
-                  "section_seconds": round(time.monotonic() - started)},
-        "chosen": {pr.p.name: {"first": {k: pr.first_final.of(v)[0]["setting"] for k, v in pr.first_best.items()},
-                               "anytime": {k: (pr.final_runs(k, budgets[0]) or [{"setting": math.nan}])[0]["setting"]
-                                           for k in pr.anytime_best}} for pr in results},
+        "sweep": {"fractions_of_diagonal": list(FRACTIONS), "anytime_fractions_of_diagonal": list(ANYTIME_FRACTIONS),
+                  "goal_biases": list(GOAL_BIASES), "batches": list(BATCHES), "pipeline_budgets": list(pipeline_budgets),
+                  "sweep_seeds": sweep_seeds, "seeds": seeds, "first_sweep_seeds": first_sweep_seeds,
+                  "first_seeds": first_seeds, "sweep_budget": sweep_budget, "planner_seconds": planner_seconds,
+                  "runs": run_count, "section_seconds": round(time.monotonic() - started)},
+        "chosen": {pr.p.name: {m: {"setting": pr.final[m][0]["setting"], "goal_bias": pr.final[m][0].get("goal_bias"),
+                                   **({"then_s": pr.timed_best[m]} if m in pr.timed_best else {})}
+                               for m in pr.final} for pr in results},
     }
     data = {"planning": {
         "fair": fair,
@@ -686,23 +878,25 @@ def planning(ctx: Context) -> Section:
                        "rrt_connect_canonical_plan_ms": 1e3 * median(e2e["default_seed"]["plan_s"])},
         "peers": peers_data,
     }}
+    one = means[pct_key(THRESHOLDS[0])]
     targets = [
         TargetCheck(
-            "planning.fair.first_solution_vs_ompl_rrtconnect: gridnav's fastest planner >= 2x OMPL RRTConnect to a "
-            "first solution, both at their best setting, geometric mean over all queries, success no lower on any",
-            f"{format_number(first_ratio)}x ({LABELS[fastest]}; least {format_number(first_headline['first_solution_vs_ompl_rrtconnect_min'])}x"
-            f"{'; success lower on ' + ', '.join(worse) if worse else '; success no lower on any query'})",
-            first_ratio >= TARGET_FIRST_RATIO and not worse),
+            "planning.fair.time_to_0.1pct_vs_best_ompl: gridnav's best planner or pipeline reaches a path within 0.1 % "
+            "of the optimum >= 2x as fast as OMPL's best (median time, failures never), each at its best setting, "
+            "geometric mean over the canonical, MovingAI and Willow Garage problems",
+            f"{ratio_text(headline)} (over {headline['problems']} of {headline['of']} problems)",
+            headline["ratio"] >= TARGET_TIME_RATIO and headline["bound"] in ("", "at least"),
+            f"within 1 %: {ratio_text(one)}; at the defaults {ratio_text(default_means[pct_key(THRESHOLDS[-1])])} "
+            f"and {ratio_text(default_means[pct_key(THRESHOLDS[0])])}; per problem in Planning"),
     ]
     for key, t in zip((short_key, long_key), budgets):
         g = gap_targets[key]
         targets.append(TargetCheck(
             f"planning.fair.gap_{key}_vs_best_ompl: gridnav's best anytime gap / OMPL's best after {t:g} s <= 0.5, "
-            "both at their best setting, canonical and median over the MovingAI queries",
+            "both at their best setting, OMPL to the exact goal, canonical and median over the MovingAI queries",
             f"canonical {format_number(g['canonical'])}, MovingAI median {format_number(g['movingai_median'])}",
             g["canonical"] <= TARGET_GAP_RATIO and g["movingai_median"] <= TARGET_GAP_RATIO,
-            "per problem and planner in Planning" + ("" if key == short_key else
-                                                     "; at 1 s on MovingAI: gridnav's better planner, OMPL's two best at 0.1 s")))
+            f"Willow Garage {format_number(g['willow'])}; per problem and planner in Planning"))
     targets.append(TargetCheck(
         "planning.any_angle.canonical_ms: the exact optimum of the canonical problem <= 10 ms",
         f"{format_number(any_angle_ms)} ms (median of {len(optimum_line['times_s'])} calls, C++)",
@@ -717,56 +911,85 @@ def planning(ctx: Context) -> Section:
         f"{format_number(1e3 * median(e2e['default_seed']['plan_s']))} ms; seeds 1..N: "
         f"{format_number(1e3 * median(e2e['seeds']['times_s']))} ms"))
 
-    total_planner_s = sum(seconds.values())
-    capped = sum(r.get("capped", False) for pr in results for r in all_runs(pr))
-    ait_runs = sum(r["planner"] == "ompl-aitstar" for pr in results for r in all_runs(pr))
+    all_runs = [r for pr in results for r in pr.all_runs()]
+    capped = sum(r.get("capped", False) for r in all_runs)
+    ait_runs = sum(r["planner"] == "ompl-aitstar" for r in all_runs)
     crashes: dict[str, int] = {}
     for pr in results:
-        for r in all_runs(pr):
+        for r in pr.all_runs():
             if r.get("crashed"):
                 crashes[pr.p.name] = crashes.get(pr.p.name, 0) + 1
     crash_note = ("it did in " + ", ".join(f"{n} runs on {name}" for name, n in crashes.items())
                   + " (of its runs there), which count as failures (no path)" if crashes else "it did not in this run")
-    cost_rows = [[name, f"{counts[name]:,}", format_number(seconds[name], 3)] for name in seconds]
+    missed = "" if targets[0].met else (
+        f"**The target is missed**: gridnav's best is {ratio_text(headline)} as fast as OMPL's best to 0.1 %, "
+        f"not the 2x aimed at. ")
+    gap_missed = [t.target.split(":")[0] for t in targets[1:3] if not t.met]
+    gap_note = ("" if not gap_missed else "**Missed**: " + ", ".join(gap_missed) +
+                " (the ratio must be <= 0.5 on the canonical problem and as the MovingAI median). ")
     md = f"""## Planning
 
-Every planner at its own best setting: gridnav's RRT, RRT-Connect, RRT* and Informed RRT* (the
-any-angle planner is the reference optimum) beside OMPL's RRT, RRTConnect, RRTstar, InformedRRTstar,
-SORRTstar, BITstar, ABITstar and AITstar (Debian's OMPL 1.5.2, all eight present in it), all on
+Every planner and every pipeline at its own best setting: gridnav's RRT, RRT-Connect, RRT* and
+Informed RRT* (the any-angle planner is the reference optimum), alone and followed by gridnav's exact
+shortcut (`--shortcut`), beside OMPL's RRT, RRTConnect, RRTstar, InformedRRTstar, SORRTstar, BITstar,
+ABITstar and AITstar (Debian's OMPL 1.5.2), alone and followed by OMPL's `PathSimplifier`, all on
 gridnav's exact checks: a state is valid on a free cell, an edge when `segment_is_free` accepts it
 both ways (`cpp/ompl_adapter/include/gridnav/ompl_exact_checks.hpp`; OMPL's own sampled motion check
-would let paths clip corners). `gridnav_plan_bench compare` runs the planners of one problem
-interleaved, seed by seed, in one process, in an order that rotates with the seed; only `plan()` /
-`solve()` is timed, both sides set up beforehand. Goal bias 0.05 and the goal region (within the goal
-radius of the goal point, with a free edge to it; the path ends at the goal point) are the same for
-all; the BIT* family samples the goal point itself. Every returned path passed gridnav's directed exact
-check, none beat the optimum, and every anytime trace ends at the path returned (AIT* sometimes returns
-one of its exact solutions a little longer than the best it had reported: its trace is then capped at
-the returned length, in {capped} of its {ait_runs} runs). AIT* runs in a process of its own, one per
-seed, because OMPL 1.5.2's AIT* can abort on an internal assertion
-(`performForwardSearchIteration`): {crash_note}.
+would let paths clip corners). **OMPL plans to the exact goal state**, as an OMPL user plans to a
+point (`setStartAndGoalStates` with its default threshold, machine epsilon): its planners reach the
+goal by sampling it (goal bias, RRTConnect's goal tree, the BIT* family's goal vertex), optimise the
+whole path to it, and the length measured is that of the path OMPL returns, nothing appended.
+gridnav's planners connect a vertex within their goal radius to the goal point when that edge is free
+(their own design) and return a path to exactly the goal point. **The simplifier** is what
+`SimpleSetup::simplifySolution()` runs by default: one `PathSimplifier::simplifyMax` call (vertex
+reduction, up to five rounds of shortcutting, B-spline smoothing) with the problem's goal and
+objective, on the same exact motion check; and, for the user who wants the shortest path it gives,
+"until converged": that call repeated until it shortens the path by less than a billionth (at most 32
+calls). gridnav's shortcut is `shortcut_path` (`cpp/include/gridnav/path_shortcut.hpp`: rounds of
+greedy and random exact shortcuts until a round shortens nothing, at most 32). `gridnav_plan_bench compare` runs the planners of one
+problem interleaved, seed by seed, in one process, in an order that rotates with the seed; only
+`plan()` / `solve()` and the post-processing are timed, both sides set up beforehand. Every returned
+path passed gridnav's directed exact check and ended at the goal, none beat the optimum, and every
+anytime trace ends at the path the planner returned (AIT* sometimes returns one of its exact solutions
+a little longer than the best it had reported: its trace is then capped at the returned length, in
+{capped} of its {ait_runs} runs). AIT* runs in a process of its own, one per seed, because OMPL 1.5.2's
+AIT* can abort on an internal assertion (`performForwardSearchIteration`): {crash_note}.
 
-**The sweep.** A steer distance that suits one planner handicaps another, so each planner's setting
-is swept on every problem: the steer distance (OMPL's `setRange`) at {", ".join(f"{f:g}" for f in FRACTIONS)}
-of the map's diagonal, which includes OMPL's default (0.2 of the diagonal, checked against the range
-OMPL's `setup()` picks), plus gridnav's default (the canonical 25 cells, on a map from a file 25 x the
-larger side / 1000, as `gridnav plan --map`); the BIT* family has no range, so its samples per batch at
-{", ".join(map(str, BATCHES))} (OMPL's default {OMPL_DEFAULT_BATCH}). The sweep runs {sweep_seeds} seeds per
-setting and picks, per planner and problem, the best setting for the measure at hand: the highest success
-rate, then the shortest median time to a first solution (RRT, RRT-Connect; they stop there, and fail after
-{FIRST_SOLUTION_LIMIT:g} s); the smallest median gap to the optimum after {budgets[0]:g} s (the anytime
-planners, on the canonical problem, the longest query of each MovingAI map and the Willow Garage map).
-Then {seeds} seeds at the chosen settings: the first-solution planners on every query; the anytime planners
-for {budgets[-1]:g} s on the canonical problem (which gives both gaps), for {budgets[0]:g} s on the others,
-and for {budgets[-1]:g} s on the MovingAI queries only gridnav's better anytime planner and OMPL's
-{MOVINGAI_LONG_OMPL} best at {budgets[0]:g} s. The setting for {budgets[-1]:g} s is the one chosen at
-{budgets[0]:g} s: sweeping at {budgets[-1]:g} s would cost ten times as much. Defaults are reported from the
-sweep's seeds. Gaps are (length - optimum) / optimum of the best path a run had after t seconds (inf
-without one); medians with the interquartile range.
+**The measure: time to a path within 1 % and within 0.1 % of the optimum.** A run reaches a
+threshold at the first time its best path is at most 1.01 (1.001) x the optimum: an anytime planner on
+its own at the improvement that got there (its trace, timed from the start of `solve()` / `plan()`);
+a planner that stops at its first solution, and every pipeline, at the end of the whole timed call
+(planner, then shortcut or simplifier) if the path it returns is that short, else never. The
+**pipelines**: RRT and RRT-Connect, then the shortcut or simplifier; and an anytime planner run for T
+seconds, then the shortcut or simplifier (gridnav's Informed RRT*; OMPL's InformedRRTstar and BITstar,
+each at the setting chosen for it alone), with T swept over {", ".join(f"{t:g}" for t in pipeline_budgets)} s.
+A run that never gets there within its budget (the anytime planners {budgets[-1]:g} s, the first-solution
+planners {FIRST_SOLUTION_LIMIT:g} s, a timed pipeline its T) counts as a failure, time infinite. **Equal
+success**: each method's time is the median over its seeds, failures infinite, that is the time by which
+half of its runs had got there; so every method is compared at the same success rate, 50 %, and one
+that gets there in fewer than half its runs has no time ("never"). Each side's best is the method with
+the shortest such time on that problem; the ratio is OMPL's best time over gridnav's. Where one side
+never gets there, its time is bounded by its longest run and the ratio by that ("at least": OMPL
+never; "at most": gridnav never); where neither does, that problem has no ratio and is left out of the
+geometric mean (the count of problems in it is given).
 
-{markdown_table(["stage", "runs", "planner seconds"], cost_rows)}
-
-Planner time {format_number(total_planner_s, 3)} s; the whole section {round(time.monotonic() - started)} s.
+**The sweep.** A setting that suits one planner handicaps another, so each planner's settings are
+swept on every problem, on both sides alike: the steer distance (OMPL's `setRange`) at
+{", ".join(f"{f:g}" for f in FRACTIONS)} of the map's diagonal for the planners that stop at a first
+solution and their pipelines ({", ".join(f"{f:g}" for f in ANYTIME_FRACTIONS)} for the anytime planners),
+which includes OMPL's default (0.2 of the diagonal, checked against the range OMPL's `setup()` picks),
+plus gridnav's default step (the canonical 25 cells, on a map from a file 25 x the larger side / 1000,
+as `gridnav plan --map`); the goal bias at {", ".join(f"{b:g}" for b in GOAL_BIASES)} (both libraries'
+default {DEFAULT_GOAL_BIAS:g}; RRT-Connect and the BIT* family have none); the BIT* family's samples per
+batch at {", ".join(map(str, BATCHES))} (OMPL's default {OMPL_DEFAULT_BATCH}); a timed pipeline's T. The
+first-solution planners and their pipelines (milliseconds a run) sweep on {first_sweep_seeds} seeds and are
+measured on {first_seeds}; the anytime planners sweep on {sweep_seeds} seeds of {sweep_budget:g} s and are
+measured on {seeds} seeds of {budgets[-1]:g} s; the timed pipelines sweep T on {sweep_seeds} seeds and are
+measured on {seeds}. The best setting minimises the median time to 0.1 %, then to 1 %, then the median
+gap at the end (for the anytime planners on the sweep's {sweep_budget:g} s runs); for the gap after
+{budgets[0]:g} s, the median gap then. Defaults are reported from the sweep's runs (for the anytime planners
+runs of {sweep_budget:g} s). {run_count:,} runs, {format_number(planner_seconds, 3)} planner seconds; the whole
+section {round(time.monotonic() - started)} s.
 
 **The optimum** is the shortest path of straight segments that gridnav's exact check accepts, from A*
 on the visibility graph of the blocked cells' convex corners (`cpp/src/any_angle_optimum.cpp`). On the
@@ -781,21 +1004,31 @@ in cells, so the README's query (41.8, 39.8) -> (30.0, 8.8) is the one below, an
 
 {optimum_table(results, canonical_by_hand)}
 
-### First solution: every planner at its best setting
+### Time to within 1 % and 0.1 % of the optimum: best against best
 
-Time to a first solution, default setting (sweep, {sweep_seeds} seeds) and best setting ({seeds} seeds);
-the last column is OMPL RRTConnect's median at its best over this planner's at its best.
+{missed}gridnav's best planner or pipeline against OMPL's best, each at its best setting, median time
+(failures never): OMPL's best / gridnav's best is **{ratio_text(headline)}** to 0.1 % and
+**{ratio_text(one)}** to 1 %, geometric mean over {headline['problems']} and {one['problems']} of the
+{len(results)} problems (target for 0.1 %: >= {TARGET_TIME_RATIO:g}x).
 
-{first_md}
+{headline_table(results, entries)}
 
-gridnav's fastest planner to a first solution is {LABELS[fastest]}: {format_number(first_ratio)}x OMPL
-RRTConnect's time, geometric mean over the {len(results)} queries (least {format_number(first_headline['first_solution_vs_ompl_rrtconnect_min'])}x;
-{'its success rate lower on ' + ', '.join(worse) if worse else 'its success rate no lower on any query'}).
-By planner: {", ".join(f"{LABELS[g]} {format_number(v)}x" for g, v in first_headline['first_solution_vs_ompl_rrtconnect_by_planner'].items())}.
+Each at its defaults (every method's default setting, from the sweep; the timed pipelines, which have
+no default T, left out): {ratio_text(default_means[pct_key(THRESHOLDS[-1])])} to 0.1 %,
+{ratio_text(default_means[pct_key(THRESHOLDS[0])])} to 1 %.
 
-![time to first solution per planner and query, at the best settings](performance_planning_first_solution.png)
+{defaults_table(results, default_entries)}
+
+![each side's best time to 1 % and 0.1 % of the optimum, per problem](performance_planning_time_to_optimum.png)
+
+### Every planner and pipeline, per problem
+
+{time_md}
 
 ### Anytime: the gap to the optimum at equal time, every planner at its best setting
+
+{gap_note}Gaps are (length - optimum) / optimum of the best path a run had after t seconds (inf without
+one); medians with the interquartile range.
 
 {anytime_md}
 
@@ -811,12 +1044,13 @@ each at its chosen setting, after the same time.
 `benchmarks/planning_peers.py`, run by the interpreter that has gridnav (benchmark-only packages,
 `benchmarks/requirements-peers.txt`): OMPL's own Python bindings (the `ompl` wheel, a newer OMPL than the
 C++ bench's) with a state validity checker and a motion validator written in Python that call gridnav's
-`is_free_point` and `segment_is_free` (both ways); and python-motion-planning's RRT, RRT-Connect and RRT* on
-its own `Grid` built from the canonical world, which checks edges with its own line of cells between the
-rounded end points (every path it returns is checked with gridnav's exact check afterwards; its goal
-radius is its steer distance). Each sweeps the same steer distances on a few runs, then runs its best
-setting as often as its speed allows (the run counts). The Python planners cannot report their
-intermediate paths (OMPL's callback is not bound), so each anytime budget is a run of its own.
+`is_free_point` and `segment_is_free` (both ways), planning to the exact goal state; and
+python-motion-planning's RRT, RRT-Connect and RRT* on its own `Grid` built from the canonical world,
+which checks edges with its own line of cells between the rounded end points (every path it returns is
+checked with gridnav's exact check afterwards; its goal radius is its steer distance). Each sweeps the
+same steer distances on a few runs, then runs its best setting as often as its speed allows (the run
+counts). The Python planners cannot report their intermediate paths (OMPL's callback is not bound), so
+each anytime budget is a run of its own.
 
 {peers_md}
 

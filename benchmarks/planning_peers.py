@@ -36,7 +36,6 @@ import numpy as np
 import gridnav
 
 START, GOAL = (70.0, 422.0), (658.0, 435.0)
-GOAL_RADIUS = 10.0
 DIAGONAL = math.hypot(1000.0, 1000.0)  # the canonical map's extent, 0.5 .. 1000.5 in x and y
 FRACTIONS = (0.01, 0.02, 0.05, 0.1, 0.2)
 FIRST_LIMIT = 2.0  # seconds: a first-solution run fails after this
@@ -103,9 +102,9 @@ def ompl_runner() -> Callable[..., dict[str, Any]]:
         start, goal = si.allocState(), si.allocState()
         start[0], start[1] = START
         goal[0], goal[1] = GOAL
-        # OMPL's goal region (within the radius) without gridnav's free edge to the goal point: that
-        # edge is appended below and checked with the rest of the path.
-        pdef.setStartAndGoalStates(start, goal, GOAL_RADIUS)
+        # The exact goal state, as an OMPL user plans to a point (the default threshold): OMPL's path
+        # ends there by itself and is measured as it is.
+        pdef.setStartAndGoalStates(start, goal)
         pdef.setOptimizationObjective(ob.PathLengthOptimizationObjective(si))
         p = getattr(og, planner)(si)
         if fraction is not None:
@@ -124,7 +123,7 @@ def ompl_runner() -> Callable[..., dict[str, Any]]:
             path = pdef.getSolutionPath()
             points = [(path.getState(i)[0], path.getState(i)[1]) for i in range(path.getStateCount())]
             if points[-1] != GOAL:
-                points.append(GOAL)
+                raise RuntimeError(f"{planner}: OMPL's path ends at {points[-1]}, not at the goal state {GOAL}")
             out.update(length=path_length(points), valid=exact_valid(points))
         keep.append(pdef)
         return out

@@ -43,14 +43,15 @@ def plot_convergence(curves: dict[str, tuple[list[float], list[float]]], budgets
     return save_figure(fig, path, DPI)
 
 
-def plot_first_solutions(problems: list[tuple[str, dict[str, list[float]]]], path: Path) -> Path:
-    """Time to first solution per problem and planner, as box plots on a log scale (failures left out)."""
+def plot_times_per_problem(problems: list[tuple[str, dict[str, list[float]]]], ylabel: str, path: Path) -> Path:
+    """Times per problem and series (the same series on every problem), as box plots on a log scale
+    (failures, infinite, left out)."""
     labels = list(problems[0][1])
     fig, ax = plt.subplots(figsize=(max(7.0, 1.4 * len(problems)), 4.5))
     width = 0.8 / len(labels)
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for k, label in enumerate(labels):
-        data = [[t for t in times[label] if math.isfinite(t)] for _, times in problems]
+        data = [[t for t in times[label] if math.isfinite(t)] or [math.nan] for _, times in problems]
         positions = [i + (k - (len(labels) - 1) / 2) * width for i in range(len(problems))]
         box = ax.boxplot(data, positions=positions, widths=width * 0.9, patch_artist=True, showfliers=False)
         for patch in box["boxes"]:
@@ -60,7 +61,7 @@ def plot_first_solutions(problems: list[tuple[str, dict[str, list[float]]]], pat
     ax.set_xticks(range(len(problems)))
     ax.set_xticklabels([name for name, _ in problems], rotation=20, ha="right")
     ax.set_yscale("log")
-    ax.set_ylabel("time to first solution (s)")
+    ax.set_ylabel(ylabel)
     ax.grid(True, axis="y", which="both", alpha=0.3)
     ax.legend()
     return save_figure(fig, path, DPI)
