@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <ompl/base/PlannerData.h>
@@ -180,7 +181,7 @@ PlannerRun PlannerRunner::run_gridnav(const PlannerConfig& config, std::uint64_t
     o.goal_radius = problem_.goal_radius;
     o.goal_bias = std::isnan(config.goal_bias) ? 0.05 : config.goal_bias;
     o.shortcut = config.post == PostProcess::Shortcut;
-    o.max_iterations = std::numeric_limits<long long>::max();
+    o.max_iterations = std::nullopt;  // the time limit (or the first solution) ends the run
     o.time_limit_s = anytime ? limits.anytime_budget_s : limits.first_solution_limit_s;
     o.keep_running = anytime;
     o.seed = seed;
@@ -195,19 +196,19 @@ PlannerRun PlannerRunner::run_gridnav(const PlannerConfig& config, std::uint64_t
     if (has_goal_bias(config.planner)) run.goal_bias = o.goal_bias;
     run.solved = r.status == PlannerStatus::Solved;
     run.iterations = r.iterations;
-    run.vertices = r.tree->nodes.rows() + r.goal_tree->nodes.rows();
+    run.vertices = (r.tree ? r.tree->nodes.rows() : 0) + (r.goal_tree ? r.goal_tree->nodes.rows() : 0);
     if (!run.solved) return run;
     run.final_length = r.path_length;
-    run.planner_length = r.length_before_shortcut;
-    run.post_s = r.shortcut_time_s;
+    run.planner_length = r.shortcut ? r.shortcut->length_before : r.path_length;
+    run.post_s = r.shortcut ? r.shortcut->time_s : 0.0;
     run.path_valid = path_is_valid(problem_.grid, r.path);
     if (anytime) {
-        for (const Improvement& i : r.improvements) run.improvements.emplace_back(i.time_s, i.length);
+        for (const Improvement& i : *r.convergence) run.improvements.emplace_back(i.time_s, i.length);
         run.time_to_first_solution_s = r.time_to_first_solution_s;
-        run.first_length = r.improvements.front().length;
+        run.first_length = r.convergence->front().length;
     } else {
         run.time_to_first_solution_s = run.elapsed_s - run.post_s;
-        run.first_length = r.length_before_shortcut;
+        run.first_length = run.planner_length;
     }
     return run;
 }
