@@ -1,5 +1,6 @@
 """ROS map_server maps: the Willow Garage map read as map_server reads it, trinary round trips, the
-image's rows flipped into the grid, the modes, the yaw, and every broken file's message."""
+image's rows flipped into the grid, the modes, the yaw (planning on it: test_turned_map.py), and
+every broken file's message."""
 
 from pathlib import Path
 
@@ -149,15 +150,13 @@ def test_scale_png_with_alpha_and_its_round_trip(tmp_path):
     np.testing.assert_allclose(back.grid.log_odds, loaded.grid.log_odds, atol=1e-6)
 
 
-def test_a_yaw_is_kept_and_planning_on_it_refused(tmp_path, capsys):
+def test_a_yaw_is_kept_in_the_grids_pose(tmp_path):
     path = write_map(tmp_path, np.full((4, 4), 254), KEYS.replace("0.0, 0.0, 0.0", "0.0, 0.0, 0.5"))
     loaded = gridnav.load_map(path)
     assert loaded.yaw == 0.5 and loaded.ros.origin == (0.0, 0.0, 0.5)
-    with pytest.raises(ValueError, match=r"m\.yaml: origin yaw is 0\.5 rad; gridnav plans only on maps with yaw 0"):
-        loaded.occupancy()
-    out = tmp_path / "out"
-    assert main(["plan", "--map", str(path), "--start", "1,1", "--goal", "3,3", "--out", str(out)]) == 2
-    assert "origin yaw is 0.5 rad" in capsys.readouterr().err and not out.exists()
+    assert (loaded.pose.x, loaded.pose.y, loaded.pose.yaw) == (0.0, 0.0, 0.5) and loaded.pose.turned
+    # The grid in its own frame, as stored: the yaw changes where it lies, not its cells.
+    assert loaded.occupancy(unknown="occupied").cells.tolist() == [[0] * 4] * 4
 
 
 def _write(tmp_path, keys, pixels=np.full((2, 2), 254)):

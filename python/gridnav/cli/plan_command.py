@@ -4,8 +4,10 @@ convergence plot.
 
 With ``--map`` (a ROS map_server YAML or a map.npz of ``gridnav.save_map``) the map replaces the
 scenario's world, and no scenario is read: ``--start`` and ``--goal`` are required and in the map's
-units (metres for a ROS map), options left out take the schema's defaults except ``--step`` and
-``--goal-radius``, which scale with the map's size (see ``gridnav.pipelines.map_planning``),
+world frame and units (metres for a ROS map; a map whose origin has a yaw is planned in its grid's
+frame and the path given back in the world frame), options left out take the schema's defaults
+except ``--step`` and ``--goal-radius``, which scale with the map's size (see
+``gridnav.pipelines.map_planning``),
 ``--unknown``, which is "occupied" (a real map's unobserved space is not known to be free), and
 ``--occupied-above``, which is a ROS map's own occupied_thresh.
 """
@@ -59,7 +61,7 @@ def plan_map_file(loaded: LoadedMap, spec: PlanningConfig, out: Path, stem: str 
         f"{spec.unknown}) from {spec.start} to {spec.goal}, step {spec.step:g}{unit}, goal radius "
         f"{spec.goal_radius:g}{unit}, robot radius {spec.robot_radius:g}{unit}, seed {spec.seed}, "
         f"{budget_text(spec)}")
-    result = run_map_planning(loaded.grid, spec, loaded.frame, str(loaded.source))
+    result = run_map_planning(loaded, spec)
     report_planning(name, result)
     write_planning_files(result, out, stem, progress=lambda m: say(f"plan: {m}"))
     return result
@@ -75,7 +77,6 @@ def run_on_map(args: argparse.Namespace) -> int:
         if getattr(args, name) is None:
             raise ValueError(f"command line: {option_name((name,))} is required with --map")
     loaded = load_map(args.map)
-    loaded.check_plannable()
     options = {k: v for k, v in changes(args, PLANNING_OPTIONS).items() if k not in MAP_QUERY}
     spec = map_planning_spec(loaded.geometry, args.start, args.goal, loaded.default_occupied_above,
                              "command line", option_name, **options)

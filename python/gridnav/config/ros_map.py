@@ -51,7 +51,7 @@ class RosMapYaml(StrictModel):
 
     @property
     def yaw(self) -> float:
-        """The map's rotation in the map frame (radians); gridnav plans only on yaw 0."""
+        """The grid's rotation in the map frame (radians); planning carries the query through it."""
         return self.origin[2]
 
 

@@ -6,13 +6,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal, get_args
+from typing import Literal, get_args
 
 import numpy as np
 
 from gridnav import _core
 from gridnav.config.choices import UNKNOWN_POLICIES
 from gridnav.config.ros_map import RosMapYaml
+from gridnav.formats.grid_pose import GridPose
 
 MapFrame = Literal["image", "metric"]
 # "image": y grows downward and headings are compass degrees (the canonical scene, its figures);
@@ -55,23 +56,23 @@ class LoadedMap:
             return 0.5
         return min(self.ros.occupied_thresh, float(np.nextafter(1.0, 0.0)))
 
-    def check_plannable(self) -> None:
-        """Raise ValueError for a ROS map whose origin has a nonzero yaw: the grid's axes would be
-        rotated against the map frame, and gridnav's planner works in the grid's axes only."""
-        if self.yaw != 0.0:
-            raise ValueError(f"{self.source}: origin yaw is {self.yaw:g} rad; gridnav plans only on maps with "
-                             f"yaw 0 (a rotated map's cells are not aligned with the map frame's axes)")
+    @property
+    def pose(self) -> GridPose:
+        """The grid's pose in the map's world frame: its corner and, for a ROS map, the origin's yaw.
+        Points given in the world frame go into the grid's with ``pose.to_grid``."""
+        ox, oy = self.geometry.origin
+        return GridPose(float(ox), float(oy), self.yaw)
 
     def occupancy(self, unknown: str = "occupied", occupied_above: float | None = None) -> _core.OccupancyGrid:
         """The binary grid to plan on: occupied where p > ``occupied_above`` (default
         ``default_occupied_above``), cells still at the prior ``unknown`` ("occupied", the safe
         choice on a real map, or "free").
 
-        Raises ValueError for a ROS map whose origin has a nonzero yaw (see check_plannable).
+        The grid is in its own frame: on a ROS map whose origin has a yaw, a point of the map's
+        world frame is at ``pose.to_grid(point)`` on it (``gridnav.plan_on_map`` does that itself).
         """
         if unknown not in UNKNOWN_POLICIES:
             raise ValueError(f"LoadedMap.occupancy: unknown must be one of {UNKNOWN_POLICIES}, got {unknown!r}")
-        self.check_plannable()
         threshold = self.default_occupied_above if occupied_above is None else occupied_above
         return _core.OccupancyGrid.from_log_odds(self.grid, threshold, unknown)
 

@@ -5,7 +5,8 @@ API
 ``read_ros_map(yaml_path) -> LoadedMap``
     The map as a LogOddsGrid in the map frame ("metric": y up, REP 103), plus the YAML's keys
     (``LoadedMap.ros``: thresholds, mode, negate, origin with its yaw). Plan on it with
-    ``loaded.occupancy(unknown="occupied")``.
+    ``gridnav.plan_on_map(loaded, start, goal)``, or on ``loaded.occupancy(unknown="occupied")``, the
+    grid in its own frame.
 ``write_ros_map(yaml_path, grid, occupied_thresh=0.65, free_thresh=0.196, mode="trinary", yaw=0.0) -> Path``
     Writes the YAML and an image beside it (``<stem>.pgm``; ``<stem>.png`` for mode "scale"), both
     atomically, the image first; returns the image's path.
@@ -184,8 +185,9 @@ def pixel_log_odds(value: np.ndarray, alpha: np.ndarray, spec: RosMapYaml, clamp
 def read_ros_map(yaml_path: str | os.PathLike[str]) -> LoadedMap:
     """A map_server map (YAML + PGM/PNG) as a LoadedMap in the "metric" frame; see the module's
     docstring for how pixels become log-odds. The grid's geometry is (image width, image height,
-    resolution, origin[:2]); the yaw stays in ``LoadedMap.ros.origin[2]`` (planning refuses a nonzero
-    one). Raises FileNotFoundError or ValueError naming the file and the key."""
+    resolution, origin[:2]); the yaw stays in ``LoadedMap.ros.origin[2]`` (``LoadedMap.pose``:
+    planning carries the query into the grid's frame through it). Raises FileNotFoundError or
+    ValueError naming the file and the key."""
     path = Path(yaml_path)
     spec = read_ros_map_yaml(path)
     value, alpha = read_image(image_path(path, spec), str(path))

@@ -15,6 +15,7 @@ from matplotlib.figure import Figure
 from gridnav.config import PLANNER_TITLES, planner_info
 from gridnav.formats.atomic import atomic_write
 from gridnav.io.mapping_files import save_figure
+from gridnav.pipelines.map_planning import MapPlanningRun
 from gridnav.pipelines.planning import PlanningRun
 from gridnav.viz.plan_figures import convergence_figure, plan_figure
 
@@ -52,7 +53,9 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
       ``path_length`` are the shortcut's, and ``shortcut_time_s`` is included in ``elapsed_s``.
     - Planning on a mapped grid adds ``occupied_above``, ``unknown`` and ``unknown_length`` (the
       length of the path inside cells never observed); planning on a map file adds ``map`` (the
-      file) and ``frame``.
+      file) and ``frame``, and on a ROS map whose origin has a yaw ``origin_yaw`` (radians): the
+      grid was planned on in its own frame, and ``path``, ``start`` and ``goal`` are in the map's
+      world frame all the same.
 
     ``gamma`` is the RRT* radius constant the run ended with (Informed RRT*: the informed set's),
     null for the planners without one."""
@@ -61,7 +64,7 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
         "status": r.status,
         "planner": s.planner,
         "seed": s.seed,
-        "path": r.path.tolist(),
+        "path": world_path(run).tolist(),
         "path_length": _number(r.path_length),
         "iterations": int(r.iterations),
         "tree_size": 0 if r.tree is None else int(r.tree.size),
@@ -70,7 +73,7 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
         summary["goal_tree_size"] = int(r.goal_tree.size)
     if s.shortcut:
         summary["length_before_shortcut"] = _number(r.shortcut.length_before if r.shortcut else r.path_length)
-        summary["path_before_shortcut"] = (r.shortcut.path_before if r.shortcut else r.path).tolist()
+        summary["path_before_shortcut"] = world_path(run, before_shortcut=True).tolist()
     summary |= {
         "time_to_first_solution_s": _number(r.time_to_first_solution_s),
         "first_solution_iteration": int(r.first_solution_iteration) if r.solved else None,
@@ -107,6 +110,8 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
     if run.map_file is not None:
         summary["map"] = run.map_file
         summary["frame"] = run.frame
+    if isinstance(run, MapPlanningRun) and run.pose.turned:
+        summary["origin_yaw"] = run.pose.yaw
     return summary
 
 
@@ -116,6 +121,15 @@ def _convergence(r) -> np.ndarray:
     if r.convergence is not None:
         return r.convergence
     return np.array([[0.0, r.time_to_first_solution_s, r.path_length]]) if r.solved else np.zeros((0, 3))
+
+
+def world_path(run: PlanningRun, before_shortcut: bool = False) -> np.ndarray:
+    """The run's path (or, with the shortcut, its path before it) in the frame of its query: a map
+    file's world frame (see MapPlanningRun), else the grid's, which is then the same."""
+    if isinstance(run, MapPlanningRun):
+        return run.path_before_shortcut if before_shortcut else run.path
+    r = run.result
+    return r.shortcut.path_before if before_shortcut and r.shortcut is not None else r.path
 
 
 def reports_setup(run: PlanningRun) -> bool:
@@ -173,8 +187,12 @@ def run_figure(run: PlanningRun, outlines: np.ndarray | None = None) -> Figure:
     metric = length_unit(run) == "m"
     no_tree = np.zeros((0, 2)), np.zeros(0, dtype=np.int64)
     nodes, parents = no_tree if r.tree is None else (r.tree.nodes, r.tree.parents)
-    return plan_figure(
-        run.occupied, run.geometry, nodes, parents, r.path, s.start, s.goal,
+    # The picture is the grid as it is stored, in its own frame: so are the tree and the path; the
+    # query is brought there from a turned map's world frame.
+    turned = isinstance(run, MapPlanningRun) and run.pose.turned
+    start, goal = (run.in_grid(s.start), run.in_grid(s.goal)) if turned else (s.start, s.goal)
+    fig = plan_figure(
+        run.occupied, run.geometry, nodes, parents, r.path, start, goal,
         s.goal_radius if info.uses("goal_radius") else 0.0, plan_title(run),
         inflated=run.inflated if s.robot_radius > 0 else None, outlines=outlines, log_odds=run.log_odds,
         y_up=metric, unit="m" if metric else "",
@@ -183,6 +201,12 @@ def run_figure(run: PlanningRun, outlines: np.ndarray | None = None) -> Figure:
         path_before_shortcut=None if r.shortcut is None else r.shortcut.path_before,
         corners=not info.samples,
         path_name="exact shortest path" if not info.samples and not s.shortcut else "path")
+    if turned:
+        ax = fig.axes[0]
+        ax.set_xlabel(f"x along the grid (m): the map frame turned {run.pose.yaw:g} rad about the corner "
+                      f"({run.pose.x:g}, {run.pose.y:g})")
+        ax.set_ylabel("y along the grid (m)")
+    return fig
 
 
 def write_planning_files(run: PlanningRun, out_dir: Path, stem: str = "plan", optimum: float | None = None,

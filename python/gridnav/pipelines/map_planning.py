@@ -8,16 +8,26 @@ given is the schema's default times ``side / 1000``, where ``side`` is the map's
 units; on a 60.8 m map (Willow Garage, 608 cells of 0.1 m) step 1.52 m and goal radius 0.608 m. The
 robot radius stays 0 (a point) unless given. Unknown cells count as occupied unless asked otherwise:
 on a real map, unobserved space is where walls and clutter were not seen, not free floor.
+
+Frames. The query is in the map's world frame, as a ROS map's users and simulators give it. A ROS
+map whose origin has a yaw lies turned in that frame: the planner works in the grid's own frame, so
+start and goal are carried into it through the origin's pose (``LoadedMap.pose``), and the path back
+(``MapPlanningRun.path``). With yaw 0 the frames are one and nothing is converted.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import Any
+
+import numpy as np
 
 from gridnav import _core
 from gridnav.config import PlannerSettings, PlanningConfig
 from gridnav.config.planner_settings import validated
+from gridnav.formats.grid_pose import GridPose
 from gridnav.formats.loaded_map import LoadedMap
 from gridnav.pipelines.planning import PlanningRun, RrtPlanner, planning_run
 from gridnav.sources.world import check_point_free
@@ -52,43 +62,86 @@ def map_planning_spec(geometry: _core.GridGeometry, start: Sequence[float], goal
     return validated(PlanningConfig, data, source, name)
 
 
-def run_map_planning(grid: _core.LogOddsGrid, spec: PlanningConfig, frame: str = "metric",
-                     map_file: str | None = None) -> PlanningRun:
-    """Plan ``spec``'s query on ``grid`` thresholded by ``spec`` (occupied_above, unknown), with the
-    core's RrtPlanner. Raises ValueError when the start or goal lies outside the map or on a cell
-    that is occupied (unknown under "occupied", or within the robot radius of an obstacle)."""
+@dataclass(frozen=True)
+class MapPlanningRun(PlanningRun):
+    """A PlanningRun on a map read from a file. ``spec`` holds the query as given, in the map's world
+    frame; ``result`` (path, tree), ``occupied`` and ``inflated`` are in the grid's frame, where the
+    planner works. ``pose`` is the grid's pose in the world frame (the identity but for a ROS map whose
+    origin has a yaw); ``path`` and ``path_before_shortcut`` are the path in the world frame."""
+
+    pose: GridPose = GridPose()
+
+    @property
+    def path(self) -> np.ndarray:
+        """The path (K, 2) in the map's world frame (``result.path`` itself with yaw 0)."""
+        return self._in_world(self.result.path)
+
+    @property
+    def path_before_shortcut(self) -> np.ndarray:
+        """The planner's own path before the shortcut (K, 2; the path itself without one), in the map's world
+        frame."""
+        r = self.result
+        return self._in_world(r.path if r.shortcut is None else r.shortcut.path_before)
+
+    def _in_world(self, path: np.ndarray) -> np.ndarray:
+        world = self.pose.to_world(path).reshape(-1, 2)
+        if self.pose.turned and len(world):
+            # A path runs from the start to the goal exactly: the query's own points, not their
+            # round trip through the grid's frame (which may differ in the last bit).
+            world[0], world[-1] = self.spec.start, self.spec.goal
+        return world
+
+    def in_grid(self, point: Sequence[float]) -> tuple[float, float]:
+        """A point of the world frame (the start, the goal) in the grid's frame."""
+        x, y = self.pose.to_grid(point)
+        return float(x), float(y)
+
+
+def run_map_planning(loaded: LoadedMap, spec: PlanningConfig) -> MapPlanningRun:
+    """Plan ``spec``'s query (in the map's world frame) on ``loaded``'s grid thresholded by ``spec``
+    (occupied_above, unknown), with the core's RrtPlanner, in the grid's frame. Raises ValueError
+    when the start or goal lies outside the map or on a cell that is occupied (unknown under
+    "occupied", or within the robot radius of an obstacle)."""
+    grid, pose, map_file = loaded.grid, loaded.pose, str(loaded.source)
     occupancy = _core.OccupancyGrid.from_log_odds(grid, spec.occupied_above, spec.unknown)
-    where = f"{map_file}: " if map_file else ""
+    query = spec
+    if pose.turned:
+        start, goal = (tuple(float(v) for v in pose.to_grid(p)) for p in (spec.start, spec.goal))
+        query = spec.model_copy(update={"start": start, "goal": goal})
     known = grid.known_mask()
     try:
-        for what, point in (("start", spec.start), ("goal", spec.goal)):
+        for what, given, point in (("start", spec.start, query.start), ("goal", spec.goal, query.goal)):
+            # On a turned map the message gives the point as the user did, then where it is on the grid.
+            name = f"{what} ({given[0]:g}, {given[1]:g}), in the grid's frame" if pose.turned else what
             if spec.unknown == "occupied" and grid.geometry.contains_point(*point):
                 ix, iy = grid.geometry.world_to_cell(*point)
                 if not known[iy, ix]:
-                    raise ValueError(f"{what} ({point[0]:g}, {point[1]:g}) stands on an unknown cell, which "
+                    raise ValueError(f"{name} ({point[0]:g}, {point[1]:g}) stands on an unknown cell, which "
                                      f"counts as occupied")
-            check_point_free(occupancy, *point, what)
-        planner = RrtPlanner(occupancy, spec.settings())
-        result = planner.plan(spec.start, spec.goal)
+            check_point_free(occupancy, *point, name)
+        planner = RrtPlanner(occupancy, query.settings())
+        result = planner.plan(query.start, query.goal)
     except ValueError as exc:
-        raise ValueError(f"{where}planning on the map (unknown cells {spec.unknown}): {exc}") from None
-    return planning_run(occupancy, planner, result, spec, grid, frame=frame, map_file=map_file)
+        raise ValueError(f"{map_file}: planning on the map (unknown cells {spec.unknown}): {exc}") from None
+    run = planning_run(occupancy, planner, result, spec, grid, frame=loaded.frame, map_file=map_file)
+    return MapPlanningRun(**{f.name: getattr(run, f.name) for f in dataclasses.fields(run)}, pose=pose)
 
 
-def plan_on_map(loaded: LoadedMap, start: Sequence[float], goal: Sequence[float], **options: Any) -> PlanningRun:
-    """Plan from ``start`` to ``goal`` ((x, y) in the map's units: metres for a ROS map) on a map read
-    from a file (``gridnav.load_map``).
+def plan_on_map(loaded: LoadedMap, start: Sequence[float], goal: Sequence[float], **options: Any) -> MapPlanningRun:
+    """Plan from ``start`` to ``goal`` ((x, y) in the map's world frame and units: metres for a ROS
+    map) on a map read from a file (``gridnav.load_map``).
 
     options: PlanningConfig's keys but start, goal and on (planner, seed, step, goal_radius,
     robot_radius, unknown, occupied_above, ...). Defaults: unknown "occupied", occupied_above the
     map's ``default_occupied_above``, step and goal radius scaled to the map's size (see the
-    module's docstring). The PlanningRun keeps the grid's log-odds and the path's
-    ``unknown_length``. Raises ValueError for a bad option, a start or goal that is not on a free
-    cell, or a map with a nonzero yaw.
+    module's docstring). The MapPlanningRun keeps the grid's log-odds, the path's
+    ``unknown_length``, and the path in the world frame (``path``; a ROS map whose origin has a yaw
+    is planned in its grid's frame, see the module's docstring). Raises ValueError for a bad option
+    or a start or goal that is not on a free cell.
     """
-    loaded.check_plannable()
     spec = map_planning_spec(loaded.geometry, start, goal, loaded.default_occupied_above, "plan_on_map", **options)
-    return run_map_planning(loaded.grid, spec, loaded.frame, str(loaded.source))
+    return run_map_planning(loaded, spec)
 
 
-__all__ = ["CANONICAL_SIDE", "map_planning_spec", "plan_on_map", "run_map_planning", "scaled_distances"]
+__all__ = ["CANONICAL_SIDE", "MapPlanningRun", "map_planning_spec", "plan_on_map", "run_map_planning",
+           "scaled_distances"]
