@@ -141,7 +141,7 @@ def test_every_long_call_releases_the_gil(world, tmp_path):
         "ScanInserter.insert_scans": lambda k: _core.ScanInserter(_core.SensorModel()).insert_scans(
             _core.LogOddsGrid(world.geometry), tiled(k, origins), tiled(k, angles), tiled(k, ranges), MAX_RANGE),
         "BeamFan.simulate_many": lambda k: fan.simulate_many(world, tiled(k, poses)),
-        "RrtPlanner.plan": lambda k: gridnav.RrtPlanner(world, planner="rrt-star", seed=1, max_iterations=500 * 2**k,
+        "Planner.plan": lambda k: gridnav.Planner(world, planner="rrt-star", seed=1, max_iterations=500 * 2**k,
                                                         time_limit=math.inf).plan(START, GOAL),
         "any_angle_optimum": lambda k: [_core.any_angle_optimum(world, START, GOAL) for _ in range(2**k)][-1],
         "distance_transform": lambda k: [_core.distance_transform(world) for _ in range(2**k)][-1],
@@ -187,7 +187,7 @@ def test_planning_in_threads_gives_the_serial_paths_and_trees(world):
     queries = [(planner, seed) for planner in PLANNERS for seed in (1, 2)]
 
     def plan(planner, seed):
-        r = gridnav.RrtPlanner(world, planner=planner, seed=seed, max_iterations=1500,
+        r = gridnav.Planner(world, planner=planner, seed=seed, max_iterations=1500,
                                time_limit=math.inf).plan(START, GOAL)
         trees = [t for t in (r.tree, r.goal_tree) if t is not None]
         return [r.status, r.iterations, r.path.tobytes()] + [getattr(t, a).tobytes() for t in trees
@@ -321,7 +321,7 @@ def enclosed_goal(world):
 @pytest.mark.parametrize("reachable", [True, False], ids=["path", "goal-enclosed"])
 def test_every_planner_ends_within_its_time_budget(world, planner, reachable):
     grid = world if reachable else enclosed_goal(world)
-    p = gridnav.RrtPlanner(grid, planner=planner, seed=1, max_iterations=10**12, time_limit=TIME_LIMIT,
+    p = gridnav.Planner(grid, planner=planner, seed=1, max_iterations=10**12, time_limit=TIME_LIMIT,
                            keep_running=planner != "any-angle")
     started = time.perf_counter()
     r = p.plan(START, GOAL)

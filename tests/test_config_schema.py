@@ -42,9 +42,9 @@ MISTAKES = [
     ("step = 25.0", "step = inf", r"planning\.step must be a finite number, got inf"),
     ("[210, 300, 90]", "[210, nan, 90]", r"mapping\.poses\[0\]\[1\] must be a finite number, got nan"),
     # choices are literal sets, ranges are checked, types are not coerced
-    ('planner = "rrt" ', 'planner = "rrt*" ',
+    ('planner = "rrt" ', 'planner = "prm" ',  # (an alias such as "rrt*" is a name: tests/test_planner_registry.py)
      r"planning\.planner must be one of 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or 'any-angle', "
-     r"got 'rrt\*'"),
+     r"got 'prm'"),
     ('mode = "per-scan"', 'mode = "per_scan"', r"mapping\.mode must be one of 'per-scan' or 'per-beam', got 'per_scan'"),
     ("goal_bias = 0.05", "goal_bias = 1.5", r"planning\.goal_bias must be <= 1, got 1\.5"),
     ("width = 1000", "width = 1000.0", r"world\.width must be an integer, got 1000\.0"),
@@ -89,15 +89,15 @@ def test_python_keywords_are_checked_by_the_same_schema():
         gridnav.plan(world, (70, 422), (658, 435), stpe=3)
     with pytest.raises(ValueError, match=r"plan: step must be > 0, got -1"):
         gridnav.plan(world, (70, 422), (658, 435), step=-1)
-    with pytest.raises(ValueError, match=r"RrtPlanner: seed must be an integer, got true"):
-        gridnav.RrtPlanner(world, seed=True)
+    with pytest.raises(ValueError, match=r"Planner: seed must be an integer, got true"):
+        gridnav.Planner(world, seed=True)
 
 
 def test_one_set_of_defaults(tmp_path):
     defaults = PlannerSettings()
     # The Python API: a planner built without options has the schema's defaults.
     world = gridnav.build_world(gridnav.load_scenario().world)
-    planner = gridnav.RrtPlanner(world)
+    planner = gridnav.Planner(world)
     for name in ("planner", "nearest", "step", "goal_bias", "goal_radius", "max_iterations", "time_limit",
                  "robot_radius", "seed"):
         assert getattr(planner, name) == getattr(defaults, name), name

@@ -1,4 +1,4 @@
-"""The C++ core's planning API as Python sees it: any_angle_optimum, the MovingAI reader and RrtPlanner's
+"""The C++ core's planning API as Python sees it: any_angle_optimum, the MovingAI reader and Planner's
 options. Only gridnav._core and numpy are used, so that these tests describe the bindings themselves."""
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ DATA = Path(__file__).resolve().parent.parent / "data" / "movingai"
 START = (70.0, 422.0)
 GOAL = (658.0, 435.0)
 
-# Every option of RrtPlanner: none has a default in the core.
+# Every option of Planner: none has a default in the core.
 OPTIONS = dict(
     planner="rrt",
     nearest="gnat",
@@ -208,7 +208,7 @@ def test_a_malformed_scenario_raises_value_error_naming_the_line(tmp_path, text,
         _core.read_movingai_scenario(path)
 
 
-# --- RrtPlanner's options --------------------------------------------------------------------------
+# --- Planner's options --------------------------------------------------------------------------
 
 
 def test_the_module_level_plan_function_is_gone():
@@ -254,20 +254,20 @@ def test_none_means_the_planners_own_choice(world):
 @pytest.mark.parametrize(
     ("option", "value", "message"),
     [
-        ("step", -1.0, "RrtPlanner: step must be > 0, got -1"),
-        ("step", 0, "RrtPlanner: step must be > 0, got 0"),
-        ("step", math.nan, "RrtPlanner: step must be finite, got nan"),
-        ("goal_bias", 1.5, "RrtPlanner: goal_bias must lie in [0, 1], got 1.5"),
-        ("goal_radius", -0.5, "RrtPlanner: goal_radius must be >= 0, got -0.5"),
-        ("max_iterations", 0, "RrtPlanner: max_iterations must be >= 1, got 0"),
-        ("time_limit", 0.0, "RrtPlanner: time_limit must be > 0"),
-        ("gamma", 0.0, "RrtPlanner: gamma must be > 0 when given, got 0"),
-        ("gamma", -3.0, "RrtPlanner: gamma must be > 0 when given, got -3"),
-        ("robot_radius", -1.0, "RrtPlanner: robot_radius must be >= 0, got -1"),
-        ("planner", "prm", "RrtPlanner: planner must be 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or "
+        ("step", -1.0, "Planner: step must be > 0, got -1"),
+        ("step", 0, "Planner: step must be > 0, got 0"),
+        ("step", math.nan, "Planner: step must be finite, got nan"),
+        ("goal_bias", 1.5, "Planner: goal_bias must lie in [0, 1], got 1.5"),
+        ("goal_radius", -0.5, "Planner: goal_radius must be >= 0, got -0.5"),
+        ("max_iterations", 0, "Planner: max_iterations must be >= 1, got 0"),
+        ("time_limit", 0.0, "Planner: time_limit must be > 0"),
+        ("gamma", 0.0, "Planner: gamma must be > 0 when given, got 0"),
+        ("gamma", -3.0, "Planner: gamma must be > 0 when given, got -3"),
+        ("robot_radius", -1.0, "Planner: robot_radius must be >= 0, got -1"),
+        ("planner", "prm", "Planner: planner must be 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or "
                            "'any-angle', got 'prm'"),
-        ("nearest", "kd-tree", "RrtPlanner: nearest must be 'gnat', 'sqrt-approx' or 'linear', got 'kd-tree'"),
-        ("seed", -1, "RrtPlanner: seed must be an integer in [0, 2^64), got -1"),
+        ("nearest", "kd-tree", "Planner: nearest must be 'gnat', 'sqrt-approx' or 'linear', got 'kd-tree'"),
+        ("seed", -1, "Planner: seed must be an integer in [0, 2^64), got -1"),
     ],
 )
 def test_bad_option_values_raise_value_error_naming_the_option(world, option, value, message):
@@ -282,7 +282,7 @@ def test_the_planner_plans_and_the_same_seed_gives_the_same_path(world):
     np.testing.assert_array_equal(a.path, b.path)
     np.testing.assert_array_equal(a.path[[0, -1]], [START, GOAL])
     assert_path_free(world, a.path)
-    with pytest.raises(ValueError, match=re.escape("RrtPlanner.plan: start (300, 300) lies on an occupied cell")):
+    with pytest.raises(ValueError, match=re.escape("Planner.plan: start (300, 300) lies on an occupied cell")):
         _core.Planner(world, **OPTIONS).plan((300, 300), GOAL)
 
 

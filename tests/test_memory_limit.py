@@ -92,12 +92,12 @@ def test_a_small_limit_refuses_scan_scratch_simulations_and_trees():
     fan = gridnav.BeamFan(13, 15.0, 10.0)
     with pytest.raises(ValueError, match="^BeamFan.simulate_many: the ranges of 20000 scans of 13 beams needs 2.08 MB"):
         fan.simulate_many(world, np.tile([50.5, 50.5, 0.0], (20000, 1)))
-    with pytest.raises(ValueError, match="^RrtPlanner: a tree of max_iterations \\+ 1 = 1000001 vertices needs"):
-        gridnav.RrtPlanner(world, max_iterations=10**6, time_limit=math.inf)
-    assert gridnav.RrtPlanner(world, planner="any-angle", max_iterations=10**6, time_limit=math.inf).planner == "any-angle"
+    with pytest.raises(ValueError, match="^Planner: a tree of max_iterations \\+ 1 = 1000001 vertices needs"):
+        gridnav.Planner(world, max_iterations=10**6, time_limit=math.inf)
+    assert gridnav.Planner(world, planner="any-angle", max_iterations=10**6, time_limit=math.inf).planner == "any-angle"
     # With a time limit the tree is checked as it grows instead.
-    planner = gridnav.RrtPlanner(world, planner="rrt-star", max_iterations=10**6, time_limit=600.0, step=2.0)
-    with pytest.raises(ValueError, match="^RrtPlanner.plan: growing a tree of 4096 vertices needs"):
+    planner = gridnav.Planner(world, planner="rrt-star", max_iterations=10**6, time_limit=600.0, step=2.0)
+    with pytest.raises(ValueError, match="^Planner.plan: growing a tree of 4096 vertices needs"):
         planner.plan((1.5, 1.5), (98.5, 98.5))
     with pytest.raises(ValueError, match="^distance_transform: the distance transform of a 1000 x 1000 grid"):
         gridnav._core.set_memory_limit("4MB") or gridnav.distance_transform(

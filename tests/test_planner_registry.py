@@ -35,7 +35,7 @@ def test_the_names_titles_and_kinds_are_the_cores():
         assert info.summary and info.title
         for alias in info.aliases:  # the core's parser takes them
             world = gridnav.OccupancyGrid(gridnav.GridGeometry(20, 20, 1.0, (0.0, 0.0)))
-            assert gridnav.RrtPlanner(world, planner=alias).planner == info.name
+            assert gridnav.Planner(world, planner=alias).planner == info.name
 
 
 def test_one_set_of_defaults_from_the_core():
@@ -51,7 +51,7 @@ def test_one_set_of_defaults_from_the_core():
 def test_each_planner_resolves_keep_running_from_its_registry_entry(canonical):
     world = gridnav.planning_grid(canonical, canonical.planning)
     for name, info in REGISTRY.items():
-        assert gridnav.RrtPlanner(world, planner=name).keep_running == info.anytime
+        assert gridnav.Planner(world, planner=name).keep_running == info.anytime
 
 
 def test_the_cli_choices_and_help_come_from_the_registry(capsys):
@@ -107,5 +107,14 @@ def test_a_time_limit_alone_runs_until_the_time_is_up(tmp_path):
     assert doc["stop_reason"] == "time_limit" and doc["max_iterations"] is None
     assert doc["elapsed_s"] >= 1.5
     with pytest.raises(ValueError, match="needs a finite time_limit"):
-        gridnav.RrtPlanner(gridnav.planning_grid(gridnav.load_scenario(), gridnav.load_scenario().planning),
+        gridnav.Planner(gridnav.planning_grid(gridnav.load_scenario(), gridnav.load_scenario().planning),
                            max_iterations=None, time_limit=math.inf)
+
+
+def test_the_old_name_rrtplanner_plans_the_same_and_warns_that_it_is_deprecated():
+    world = gridnav.build_world(gridnav.load_scenario().world)
+    with pytest.warns(DeprecationWarning, match=r"gridnav\.RrtPlanner is now gridnav\.Planner"):
+        old = gridnav.RrtPlanner(world, planner="rrt", seed=3)
+    assert isinstance(old, gridnav.Planner)
+    before, now = old.plan(START, GOAL), gridnav.Planner(world, planner="rrt", seed=3).plan(START, GOAL)
+    assert before.solved and before.path.tobytes() == now.path.tobytes()

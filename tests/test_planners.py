@@ -140,7 +140,7 @@ def test_informed_rrt_star_starts_as_rrt_star_then_converges_faster(world):
     assert informed.stop_reason == "iteration_budget" and informed.iterations == 15_000
     assert informed.path_length < 1.01 * OPTIMUM
     assert informed.tree.size < star.tree.size  # pruned
-    assert gridnav.RrtPlanner(world, planner="informed-rrt-star").keep_running
+    assert gridnav.Planner(world, planner="informed-rrt-star").keep_running
 
 
 @pytest.mark.parametrize("planner", PLANNERS)
@@ -160,7 +160,7 @@ def test_the_shortcut_never_lengthens_and_never_clips(world, planner):
         np.testing.assert_array_equal(again.path, cut.path)
         if planner != "any-angle":
             assert cut.path_length < plain.path_length
-    assert not gridnav.RrtPlanner(world).shortcut and gridnav.RrtPlanner(world, shortcut=True).shortcut
+    assert not gridnav.Planner(world).shortcut and gridnav.Planner(world, shortcut=True).shortcut
 
 
 def test_any_angle_is_the_exact_shortest_path(world):
@@ -190,20 +190,20 @@ def test_rrt_and_rrt_star_keep_their_canonical_results(world):
 
 
 def test_the_set_up_is_reported_and_one_planner_answers_many_queries(world):
-    p = gridnav.RrtPlanner(world, planner="rrt-connect", seed=4)
+    p = gridnav.Planner(world, planner="rrt-connect", seed=4)
     assert p.setup_s > 0
     for goal in (GOAL, (900.0, 100.0), (400.0, 700.0)):
         r = p.plan(START, goal)
         check_path(r, world.cells, goal=goal)
         assert r.setup_s == p.setup_s
-    assert gridnav.RrtPlanner(world, robot_radius=3.0).setup_s > 0
+    assert gridnav.Planner(world, robot_radius=3.0).setup_s > 0
 
 
 def test_the_planner_keeps_the_grid_it_reads_alive():
     grid = gridnav.OccupancyGrid(gridnav.GridGeometry(200, 200, 1.0, (0.0, 0.0)))
     grid.add_rectangle(80, 20, 120, 180)
     alive = weakref.ref(grid)
-    p = gridnav.RrtPlanner(grid, planner="rrt-connect", seed=1)
+    p = gridnav.Planner(grid, planner="rrt-connect", seed=1)
     cells = grid.cells.copy()
     del grid
     gc.collect()

@@ -185,7 +185,7 @@ def test_bad_parameters_raise_naming_the_argument(world, kwargs, name):
     with pytest.raises(ValueError, match=name):
         gridnav.plan(world, START, GOAL, **kwargs)
     with pytest.raises(ValueError, match=name):
-        gridnav.RrtPlanner(world, **kwargs)
+        gridnav.Planner(world, **kwargs)
 
 
 def test_robot_radius_keeps_the_disc_clear(world):
@@ -228,7 +228,7 @@ def test_segment_is_free_agrees_with_the_independent_check(world):
 
 
 def test_planner_object_and_its_grid(world):
-    p = gridnav.RrtPlanner(world, planner="rrt-star", robot_radius=2.0, seed=9, max_iterations=500)
+    p = gridnav.Planner(world, planner="rrt-star", robot_radius=2.0, seed=9, max_iterations=500)
     assert p.planner == "rrt-star" and p.keep_running and p.seed == 9 and p.max_iterations == 500
     assert p.planning_grid.occupied_count == 255 * 255  # two cells around the square, corners included
     assert p.free_area == 1e6 - p.planning_grid.occupied_count
@@ -238,7 +238,7 @@ def test_planner_object_and_its_grid(world):
     assert p.near_radius(10**6) == pytest.approx(p.gamma * math.sqrt(math.log(1e6) / 1e6), rel=1e-13)
     r1, r2 = p.plan(START, GOAL), p.plan(START, GOAL)
     np.testing.assert_array_equal(r1.tree.nodes, r2.tree.nodes)
-    assert not gridnav.RrtPlanner(world).keep_running
+    assert not gridnav.Planner(world).keep_running
 
 
 def test_planning_on_the_map(canonical, canonical_run):
@@ -261,7 +261,7 @@ def test_a_planning_run_reports_gamma_for_the_rrt_star_family(canonical):
         if run.gamma is not None:
             assert run.gamma == run.result.gamma  # the constant the run ended with
     assert gammas["rrt"] is gammas["rrt-connect"] is gammas["any-angle"] is None
-    planner = gridnav.RrtPlanner(gridnav.build_world(canonical.world), planner="rrt-star")
+    planner = gridnav.Planner(gridnav.build_world(canonical.world), planner="rrt-star")
     assert gammas["rrt-star"] == planner.gamma  # RRT*'s is the free area's throughout
     # Informed RRT* ends with the informed set's, smaller than the free area's once it has pruned.
     assert 0 < gammas["informed-rrt-star"] < gammas["rrt-star"]

@@ -44,9 +44,9 @@ def test_planners_without_a_goal_bias_are_not_warned(world, canonical):
 
 def test_a_step_below_the_cell_size_warns_with_the_factor(world):
     with pytest.warns(gridnav.PointlessSettingWarning, match=r"step 0.25 is below the cell size 1: .* about 4x"):
-        gridnav.RrtPlanner(world, step=0.25)
-    _no_warning(lambda: gridnav.RrtPlanner(world, step=1.0))
-    _no_warning(lambda: gridnav.RrtPlanner(world, step=0.25, planner="any-angle"))  # no steps at all
+        gridnav.Planner(world, step=0.25)
+    _no_warning(lambda: gridnav.Planner(world, step=1.0))
+    _no_warning(lambda: gridnav.Planner(world, step=0.25, planner="any-angle"))  # no steps at all
 
 
 def test_a_bad_query_raises_the_planners_own_error_not_a_warning(world):
@@ -58,4 +58,4 @@ def test_the_command_line_prints_the_warning_as_one_line(tmp_path, capsys):
     assert main(["plan", "--out", str(tmp_path / "out"), "--goal-bias", "1", "--max-iterations", "500"]) == 1
     err = capsys.readouterr().err.splitlines()
     warned = [line for line in err if "warning" in line]
-    assert len(warned) == 1 and warned[0].startswith("gridnav: warning: RrtPlanner: goal_bias 1 samples only the goal")
+    assert len(warned) == 1 and warned[0].startswith("gridnav: warning: Planner: goal_bias 1 samples only the goal")

@@ -128,7 +128,7 @@ def test_yaw_0_plans_as_before_bit_for_bit(tmp_path):
     assert loaded.pose == GridPose(*CORNER, 0.0) and not loaded.pose.turned
     run = gridnav.plan_on_map(loaded, START_IN_GRID, GOAL_IN_GRID, **FAST)
     # What planning on a map did before it knew of yaws: the query as given, on the thresholded grid.
-    before = gridnav.RrtPlanner(loaded.occupancy(unknown="occupied", occupied_above=0.65),
+    before = gridnav.Planner(loaded.occupancy(unknown="occupied", occupied_above=0.65),
                                 run.spec.settings()).plan(START_IN_GRID, GOAL_IN_GRID)
     assert before.solved and run.result.path.tobytes() == before.path.tobytes()
     assert run.path.tobytes() == before.path.tobytes() and run.result.tree.nodes.tobytes() == before.tree.nodes.tobytes()

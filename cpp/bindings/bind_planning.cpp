@@ -50,13 +50,13 @@ std::uint64_t parse_seed(py::handle h) {
     PyObject* index = PyNumber_Index(h.ptr());
     if (!index) {
         PyErr_Clear();
-        throw py::type_error("RrtPlanner: seed must be an integer");
+        throw py::type_error("Planner: seed must be an integer");
     }
     const unsigned long long v = PyLong_AsUnsignedLongLong(index);
     Py_DECREF(index);
     if (PyErr_Occurred()) {
         PyErr_Clear();
-        throw py::value_error("RrtPlanner: seed must be an integer in [0, 2^64), got " + std::string(py::str(h)));
+        throw py::value_error("Planner: seed must be an integer in [0, 2^64), got " + std::string(py::str(h)));
     }
     return static_cast<std::uint64_t>(v);
 }
@@ -71,7 +71,7 @@ PlannerOptions make_options(const std::string& planner, const std::string& neare
         o.planner = planner_type_from_name(planner);
         o.nearest = nearest_neighbors_from_name(nearest);
     } catch (const std::invalid_argument& e) {
-        throw py::value_error(std::string("RrtPlanner: ") + e.what());
+        throw py::value_error(std::string("Planner: ") + e.what());
     }
     o.step = step;
     o.goal_bias = goal_bias;
@@ -82,9 +82,9 @@ PlannerOptions make_options(const std::string& planner, const std::string& neare
     } else {
         try {
             o.max_iterations = integer_in(max_iterations, std::numeric_limits<long long>::min(),
-                                          std::numeric_limits<long long>::max(), "", "RrtPlanner", "max_iterations");
+                                          std::numeric_limits<long long>::max(), "", "Planner", "max_iterations");
         } catch (const py::value_error&) {
-            throw py::value_error("RrtPlanner: max_iterations must be >= 1 and at most 2^63 - 1, got " +
+            throw py::value_error("Planner: max_iterations must be >= 1 and at most 2^63 - 1, got " +
                                   std::string(py::str(max_iterations)));
         }
     }
@@ -282,7 +282,7 @@ void bind_planning(py::module_& m) {
                 py::arg("step"), py::arg("goal_bias"), py::arg("goal_radius"), py::arg("max_iterations").none(true),
                 py::arg("time_limit"), py::arg("keep_running").none(true), py::arg("gamma").none(true),
                 py::arg("robot_radius"), py::arg("seed"), py::arg("shortcut"), kOptionsDoc)
-        .def("plan", [](const Planner& p, py::handle start, py::handle goal) { return checked_plan(p, start, goal, "RrtPlanner.plan"); },
+        .def("plan", [](const Planner& p, py::handle start, py::handle goal) { return checked_plan(p, start, goal, "Planner.plan"); },
              py::arg("start"), py::arg("goal"),
              "Plan from start to goal, each (x, y) in world units. Raises ValueError for a start or goal that\n"
              "is non-finite, outside the map or on an occupied (or inflated) cell.")

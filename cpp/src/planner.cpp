@@ -42,7 +42,7 @@ void require_tree_memory(const PlannerOptions& o) {
     require_memory(vertices * detail::kVertexBytes<PointSpace::State>,
                    "a tree of max_iterations + 1 = " + format_number(static_cast<double>(*o.max_iterations) + 1.0) +
                        " vertices" + (trees > 1.0 ? " (two of them)" : ""),
-                   "RrtPlanner");
+                   "Planner");
 }
 
 // The planner's own grid: the inflated copy when robot_radius > 0, none otherwise. Validates first.

@@ -11,7 +11,7 @@ namespace gridnav {
 void validate(const PlannerOptions& o) {
     // Options are named as Python spells them: the bindings pass every message through unchanged.
     auto fail = [](const std::string& what, double v) {
-        throw std::invalid_argument("RrtPlanner: " + what + ", got " + format_number(v));
+        throw std::invalid_argument("Planner: " + what + ", got " + format_number(v));
     };
     auto finite = [&fail](const char* option, double v) {
         if (!std::isfinite(v)) fail(std::string(option) + " must be finite", v);
@@ -22,12 +22,12 @@ void validate(const PlannerOptions& o) {
     finite("goal_radius", o.goal_radius);
     if (o.goal_radius < 0.0) fail("goal_radius must be >= 0", o.goal_radius);
     if (o.max_iterations && *o.max_iterations < 1) {
-        throw std::invalid_argument("RrtPlanner: max_iterations must be >= 1, got " + std::to_string(*o.max_iterations));
+        throw std::invalid_argument("Planner: max_iterations must be >= 1, got " + std::to_string(*o.max_iterations));
     }
     if (std::isnan(o.time_limit_s) || o.time_limit_s <= 0.0) fail("time_limit must be > 0 (seconds)", o.time_limit_s);
     if (!o.max_iterations && !std::isfinite(o.time_limit_s) && planner_info(o.planner).kind != PlannerKind::ExactSearch) {
         throw std::invalid_argument(
-            "RrtPlanner: max_iterations None (no iteration budget) needs a finite time_limit, got inf: the run would "
+            "Planner: max_iterations None (no iteration budget) needs a finite time_limit, got inf: the run would "
             "never end without a path");
     }
     if (o.gamma.has_value()) {

@@ -35,7 +35,7 @@ std::size_t Tree<Space>::add(const State& p, long long parent, double cost) {
     const std::size_t i = points_.size();
     if (i == points_.capacity()) {  // the vectors are about to grow: by doubling, as std::vector does
         const double next = std::max(16.0, 2.0 * static_cast<double>(i));
-        require_memory(next * kVertexBytes<State>, "growing a tree of " + std::to_string(i) + " vertices", "RrtPlanner.plan");
+        require_memory(next * kVertexBytes<State>, "growing a tree of " + std::to_string(i) + " vertices", "Planner.plan");
     }
     points_.push_back(p);
     parents_.push_back(parent);

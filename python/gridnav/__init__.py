@@ -54,7 +54,7 @@ from gridnav.pipelines.bag_mapping import BagMap, map_ros_bag
 from gridnav.pipelines.carmen_mapping import CarmenMap, map_carmen_log
 from gridnav.pipelines.map_planning import plan_on_map
 from gridnav.pipelines.mapping import MappingRun, map_scans, run_mapping
-from gridnav.pipelines.planning import (PlanningRun, PointlessSettingWarning, RrtPlanner, plan, planning_grid,
+from gridnav.pipelines.planning import (Planner, PlanningRun, PointlessSettingWarning, RrtPlanner, plan, planning_grid,
                                        run_planning, shortest_path)
 from gridnav.pipelines.unknown_length import unknown_length
 from gridnav.sources.carmen_scans import carmen_scans
@@ -83,6 +83,7 @@ __all__ = [
     "PlanningRun",
     "PointlessSettingWarning",
     "Pose",
+    "Planner",
     "RrtPlanner",
     "ScanBatch",
     "ScanInserter",

@@ -6,7 +6,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'Planner', 'PlannerResult', 'ScanInserter', 'SearchTree', 'SensorModel', 'ShortcutReport', 'any_angle_optimum', 'cast_ray', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'log_odds_to_probability', 'memory_limit', 'physical_memory', 'planner_defaults', 'planner_registry', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'require_memory', 'segment_is_free', 'set_memory_limit']
+__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'Planner', 'PlannerResult', 'ScanInserter', 'SearchTree', 'SensorModel', 'ShortcutReport', 'any_angle_optimum', 'cast_ray', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'library_versions', 'log_odds_to_probability', 'memory_limit', 'physical_memory', 'planner_defaults', 'planner_registry', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'require_memory', 'segment_is_free', 'set_memory_limit']
 class GridGeometry:
     """
     Size, resolution and placement of a grid. Cell (ix, iy) covers

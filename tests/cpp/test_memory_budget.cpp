@@ -103,7 +103,7 @@ TEST_CASE("a planner whose iteration budget alone could outgrow the limit is ref
     PlannerOptions o;
     o.max_iterations = 1'000'000'000;
     o.time_limit_s = std::numeric_limits<double>::infinity();
-    CHECK_THROWS_WITH_AS(Planner(grid, o), doctest::Contains("RrtPlanner: a tree of max_iterations + 1 = 1000000001 vertices needs"),
+    CHECK_THROWS_WITH_AS(Planner(grid, o), doctest::Contains("Planner: a tree of max_iterations + 1 = 1000000001 vertices needs"),
                          MemoryLimitError);
     o.planner = PlannerType::AnyAngle;  // no tree
     CHECK_NOTHROW(Planner(grid, o));
@@ -127,7 +127,7 @@ TEST_CASE("a tree that outgrows the limit while the clock runs is refused before
     o.step = 2.0;
     const Planner planner(grid, o);
     CHECK_THROWS_WITH_AS(planner.plan(Vector2(1.5, 1.5), Vector2(98.5, 98.5)),
-                         doctest::Contains("RrtPlanner.plan: growing a tree of 512 vertices needs"), MemoryLimitError);
+                         doctest::Contains("Planner.plan: growing a tree of 512 vertices needs"), MemoryLimitError);
 }
 
 TEST_CASE("a beam fan refuses scans and simulation outputs beyond the limit") {

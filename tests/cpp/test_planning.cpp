@@ -204,17 +204,17 @@ TEST_CASE("validate names the option as Python spells it and the value as %g doe
     };
     const double inf = std::numeric_limits<double>::infinity();
     CHECK(message([](PlannerOptions&) {}) == "valid");
-    CHECK(message([](PlannerOptions& o) { o.step = -1.0; }) == "RrtPlanner: step must be > 0, got -1");
-    CHECK(message([&](PlannerOptions& o) { o.step = inf; }) == "RrtPlanner: step must be finite, got inf");
-    CHECK(message([](PlannerOptions& o) { o.goal_bias = 1.5; }) == "RrtPlanner: goal_bias must lie in [0, 1], got 1.5");
-    CHECK(message([](PlannerOptions& o) { o.goal_radius = -0.25; }) == "RrtPlanner: goal_radius must be >= 0, got -0.25");
-    CHECK(message([](PlannerOptions& o) { o.max_iterations = 0; }) == "RrtPlanner: max_iterations must be >= 1, got 0");
-    CHECK(message([](PlannerOptions& o) { o.time_limit_s = 0.0; }) == "RrtPlanner: time_limit must be > 0 (seconds), got 0");
+    CHECK(message([](PlannerOptions& o) { o.step = -1.0; }) == "Planner: step must be > 0, got -1");
+    CHECK(message([&](PlannerOptions& o) { o.step = inf; }) == "Planner: step must be finite, got inf");
+    CHECK(message([](PlannerOptions& o) { o.goal_bias = 1.5; }) == "Planner: goal_bias must lie in [0, 1], got 1.5");
+    CHECK(message([](PlannerOptions& o) { o.goal_radius = -0.25; }) == "Planner: goal_radius must be >= 0, got -0.25");
+    CHECK(message([](PlannerOptions& o) { o.max_iterations = 0; }) == "Planner: max_iterations must be >= 1, got 0");
+    CHECK(message([](PlannerOptions& o) { o.time_limit_s = 0.0; }) == "Planner: time_limit must be > 0 (seconds), got 0");
     CHECK(message([&](PlannerOptions& o) { o.time_limit_s = inf; }) == "valid");
-    CHECK(message([](PlannerOptions& o) { o.gamma = 0.0; }) == "RrtPlanner: gamma must be > 0 when given, got 0");
-    CHECK(message([&](PlannerOptions& o) { o.gamma = inf; }) == "RrtPlanner: gamma must be finite, got inf");
+    CHECK(message([](PlannerOptions& o) { o.gamma = 0.0; }) == "Planner: gamma must be > 0 when given, got 0");
+    CHECK(message([&](PlannerOptions& o) { o.gamma = inf; }) == "Planner: gamma must be finite, got inf");
     CHECK(message([](PlannerOptions& o) { o.gamma = 1000.0; }) == "valid");
-    CHECK(message([](PlannerOptions& o) { o.robot_radius = -2.0; }) == "RrtPlanner: robot_radius must be >= 0, got -2");
+    CHECK(message([](PlannerOptions& o) { o.robot_radius = -2.0; }) == "Planner: robot_radius must be >= 0, got -2");
     // An explicit gamma is used as given; unset is the free-area default.
     PlannerOptions o = options(PlannerType::RrtStar, 1);
     o.gamma = 123.5;

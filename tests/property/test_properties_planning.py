@@ -40,7 +40,7 @@ def test_solved_paths_are_free_and_no_shorter_than_the_optimum(problem, planner,
     grid, start, goal = problem
     g = grid.geometry
     try:
-        planner_obj = gridnav.RrtPlanner(grid, planner=planner, seed=seed, nearest=nearest, shortcut=shortcut,
+        planner_obj = gridnav.Planner(grid, planner=planner, seed=seed, nearest=nearest, shortcut=shortcut,
                                          robot_radius=robot_radius * g.resolution, step=3 * g.resolution,
                                          goal_radius=g.resolution, max_iterations=1500, time_limit=math.inf)
         result = planner_obj.plan(start, goal)
@@ -68,7 +68,7 @@ def test_every_option_is_accepted_or_refused_by_name(option, value):
     tried()
     grid = gridnav.OccupancyGrid(gridnav.GridGeometry(10, 10))
     try:
-        planner = gridnav.RrtPlanner(grid, **{option: value})
+        planner = gridnav.Planner(grid, **{option: value})
     except INPUT_ERRORS as exc:
         assert option in str(exc) or option.replace("_", " ") in str(exc), str(exc)
         return
@@ -145,14 +145,14 @@ def test_trees_beyond_the_memory_limit_are_refused_before_the_run(iterations, li
     trees = 2 if planner == "rrt-connect" else 0 if planner == "any-angle" else 1
     need = trees * (iterations + 1) * 176  # bytes a vertex at most (the core's kVertexBytes)
     try:
-        planner_obj = gridnav.RrtPlanner(grid, planner=planner, max_iterations=iterations, time_limit=math.inf)
+        planner_obj = gridnav.Planner(grid, planner=planner, max_iterations=iterations, time_limit=math.inf)
     except ValueError as exc:
         assert need > limit
-        assert "RrtPlanner: a tree of max_iterations + 1" in str(exc) and "the limit is" in str(exc)
+        assert "Planner: a tree of max_iterations + 1" in str(exc) and "the limit is" in str(exc)
         return
     assert need <= limit and planner_obj.max_iterations == iterations
     # With a time limit the budget is no reason to refuse: the clock may end the run first.
-    assert gridnav.RrtPlanner(grid, planner=planner, max_iterations=iterations, time_limit=0.05).seed == 1
+    assert gridnav.Planner(grid, planner=planner, max_iterations=iterations, time_limit=0.05).seed == 1
 
 
 @settings(max_examples=300)

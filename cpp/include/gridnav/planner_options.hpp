@@ -27,7 +27,7 @@ struct PlannerOptions {
     bool shortcut = false;              // shortcut the path after planning (path_shortcut.hpp)
 };
 
-// Throws std::invalid_argument for anything outside the ranges above, e.g. "RrtPlanner: step must be
+// Throws std::invalid_argument for anything outside the ranges above, e.g. "Planner: step must be
 // > 0, got -1": the option as Python spells it (time_limit_s is "time_limit"), the value as %g does.
 // The one place the options are checked; the bindings add no checks of their own.
 void validate(const PlannerOptions& options);

@@ -102,7 +102,7 @@ class PlannerSettings(StrictModel):
         return super().replaced(source, name, **changes)
 
     def core_options(self) -> dict[str, Any]:
-        """The keyword arguments of the core's RrtPlanner."""
+        """The keyword arguments of the core's Planner."""
         return {name: getattr(self, name) for name in PlannerSettings.model_fields}
 
 

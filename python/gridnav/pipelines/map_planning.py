@@ -29,7 +29,7 @@ from gridnav.config import PlannerSettings, PlanningConfig
 from gridnav.config.planner_settings import validated
 from gridnav.formats.grid_pose import GridPose
 from gridnav.formats.loaded_map import LoadedMap
-from gridnav.pipelines.planning import PlanningRun, RrtPlanner, planning_run
+from gridnav.pipelines.planning import PlanningRun, Planner, planning_run
 from gridnav.sources.world import check_point_free
 
 # The side, in world units, of the map PlannerSettings' distance defaults are designed for.
@@ -99,7 +99,7 @@ class MapPlanningRun(PlanningRun):
 
 def run_map_planning(loaded: LoadedMap, spec: PlanningConfig) -> MapPlanningRun:
     """Plan ``spec``'s query (in the map's world frame) on ``loaded``'s grid thresholded by ``spec``
-    (occupied_above, unknown), with the core's RrtPlanner, in the grid's frame. Raises ValueError
+    (occupied_above, unknown), with the core's Planner, in the grid's frame. Raises ValueError
     when the start or goal lies outside the map or on a cell that is occupied (unknown under
     "occupied", or within the robot radius of an obstacle)."""
     grid, pose, map_file = loaded.grid, loaded.pose, str(loaded.source)
@@ -119,7 +119,7 @@ def run_map_planning(loaded: LoadedMap, spec: PlanningConfig) -> MapPlanningRun:
                     raise ValueError(f"{name} ({point[0]:g}, {point[1]:g}) stands on an unknown cell, which "
                                      f"counts as occupied")
             check_point_free(occupancy, *point, name)
-        planner = RrtPlanner(occupancy, query.settings())
+        planner = Planner(occupancy, query.settings())
         result = planner.plan(query.start, query.goal)
     except ValueError as exc:
         raise ValueError(f"{map_file}: planning on the map (unknown cells {spec.unknown}): {exc}") from None

@@ -5,7 +5,7 @@ The queries. ``queries=None`` takes all of them; ``queries=N`` takes N spread ev
 scenario's buckets: the queries sorted by bucket (then by their order in the file), and of those the
 first, the last and N - 2 evenly between.
 
-The runs. Each run plans with the core's RrtPlanner on the map as read (``read_movingai_map``: a
+The runs. Each run plans with the core's Planner on the map as read (``read_movingai_map``: a
 query's cells are its points), with PlannerSettings' defaults except the distances (step, goal
 radius), which scale with the map's larger side as on any map file (``scaled_distances``), the step
 never below one cell. A run's
@@ -35,7 +35,7 @@ from gridnav import _core
 from gridnav.config.movingai_sweep import MovingAISweep
 from gridnav.pipelines.map_planning import scaled_distances
 from gridnav.config import planner_info
-from gridnav.pipelines.planning import RrtPlanner, shortest_path, tree_vertices
+from gridnav.pipelines.planning import Planner, shortest_path, tree_vertices
 from gridnav.pipelines.sweep_engine import Progress, SweepOutcome, SweepTask, run_sweep
 from gridnav.sources.world import check_point_free
 
@@ -157,7 +157,7 @@ def run_query(task: RunTask) -> dict[str, Any]:
     """One planner run on one query: the record of the results files (see io/movingai_results)."""
     grid = _map(task.map_file)
     q = task.query
-    result = RrtPlanner(grid, **task.settings).plan(q.start, q.goal)
+    result = Planner(grid, **task.settings).plan(q.start, q.goal)
     return {
         "map": Path(task.map_file).name, "query": q.index, "bucket": q.bucket,
         "planner": task.settings["planner"], "seed": task.settings["seed"],
@@ -224,7 +224,7 @@ def movingai_sweep_result(map_file: Path, scenario_file: Path, sweep: MovingAISw
 
 def replan(map_file: Path, record: dict[str, Any]) -> _core.PlannerResult:
     """The run of ``record`` again, in this process, for its tree (the records keep only the path)."""
-    return RrtPlanner(_map(str(map_file)), **record["settings"]).plan(tuple(record["start"]), tuple(record["goal"]))
+    return Planner(_map(str(map_file)), **record["settings"]).plan(tuple(record["start"]), tuple(record["goal"]))
 
 
 @dataclass(frozen=True)

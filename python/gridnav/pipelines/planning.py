@@ -21,7 +21,7 @@ class PointlessSettingWarning(UserWarning):
     path, or crawl. The run is not refused: such a setting can be a deliberate experiment."""
 
 
-class RrtPlanner(_core.Planner):
+class Planner(_core.Planner):
     """The core's planners (the registry's: RRT, RRT*, RRT-Connect, Informed RRT*, the any-angle
     optimum) on an OccupancyGrid, with the defaults of PlannerSettings.
 
@@ -32,24 +32,33 @@ class RrtPlanner(_core.Planner):
 
     def __init__(self, grid: _core.OccupancyGrid, settings: PlannerSettings | None = None, **options: Any) -> None:
         if settings is not None and options:
-            raise TypeError("RrtPlanner: give either settings or options, not both")
-        settings = settings if settings is not None else planner_settings(options, "RrtPlanner")
+            raise TypeError("Planner: give either settings or options, not both")
+        settings = settings if settings is not None else planner_settings(options, "Planner")
         super().__init__(grid, **settings.core_options())
         self._grid, self._settings = grid, settings
         resolution = grid.geometry.resolution
         if planner_info(settings.planner).uses("step") and settings.step < resolution:
-            warnings.warn(f"RrtPlanner: step {settings.step:g} is below the cell size {resolution:g}: each edge "
+            warnings.warn(f"Planner: step {settings.step:g} is below the cell size {resolution:g}: each edge "
                           f"advances less than a cell, so the tree needs about {resolution / settings.step:.3g}x the "
                           f"samples of a step of one cell to cross the same distance", PointlessSettingWarning, stacklevel=2)
 
     def plan(self, start, goal) -> _core.PlannerResult:
-        """Plan from ``start`` to ``goal``; see the core's RrtPlanner.plan."""
+        """Plan from ``start`` to ``goal``; see the core's Planner.plan."""
         settings = self._settings
         if settings.goal_bias == 1 and planner_info(settings.planner).uses("goal_bias") and _line_blocked(self._grid, start, goal):
-            warnings.warn(f"RrtPlanner: goal_bias 1 samples only the goal, and the straight line from {_point(start)} "
+            warnings.warn(f"Planner: goal_bias 1 samples only the goal, and the straight line from {_point(start)} "
                           f"to {_point(goal)} is blocked: the tree can only grow toward the obstacle, so the run "
                           f"will end its budget without a path", PointlessSettingWarning, stacklevel=2)
         return super().plan(start, goal)
+
+
+class RrtPlanner(Planner):
+    """The name ``Planner`` had before it ran more than RRT; kept as a deprecated alias that warns."""
+
+    def __init__(self, grid: _core.OccupancyGrid, settings: PlannerSettings | None = None, **options: Any) -> None:
+        warnings.warn("gridnav.RrtPlanner is now gridnav.Planner (it runs every planner of the registry); the old "
+                      "name is a deprecated alias", DeprecationWarning, stacklevel=2)
+        super().__init__(grid, settings, **options)
 
 
 def tree_vertices(result: _core.PlannerResult) -> int:
@@ -74,12 +83,12 @@ def _point(p) -> str:
 
 
 def plan(grid: _core.OccupancyGrid, start, goal, **options: Any) -> _core.PlannerResult:
-    """Plan once from ``start`` to ``goal`` ((x, y), world units) on ``grid``; see RrtPlanner.
+    """Plan once from ``start`` to ``goal`` ((x, y), world units) on ``grid``; see Planner.
 
     Raises ValueError for a start or goal that is non-finite, outside the map or on an occupied
     (or inflated) cell. Running out of budget is a status of the result, not an error.
     """
-    return RrtPlanner(grid, planner_settings(options, "plan")).plan(start, goal)
+    return Planner(grid, planner_settings(options, "plan")).plan(start, goal)
 
 
 @dataclass(frozen=True)
@@ -139,7 +148,7 @@ def mapped_grid(scenario: Scenario, log_odds: np.ndarray | None = None) -> _core
 
 def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
                  log_odds: np.ndarray | None = None) -> PlanningRun:
-    """Plan the scenario's query (or ``spec``'s) with the core's RrtPlanner.
+    """Plan the scenario's query (or ``spec``'s) with the core's Planner.
 
     Raises ValueError when the scenario has no [planning] table, or when the start or goal is not on a
     free cell of the grid planned on (occupied, inflated, or unknown under the "occupied" policy).
@@ -153,7 +162,7 @@ def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
     mapped = mapped_grid(scenario, log_odds) if spec.on == "map" else None
     grid = (build_world(scenario.world) if mapped is None
             else _core.OccupancyGrid.from_log_odds(mapped, spec.occupied_above, spec.unknown))
-    planner = RrtPlanner(grid, spec.settings())
+    planner = Planner(grid, spec.settings())
     try:
         result = planner.plan(spec.start, spec.goal)
     except ValueError as exc:
@@ -163,7 +172,7 @@ def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
     return planning_run(grid, planner, result, spec, mapped)
 
 
-def planning_run(grid: _core.OccupancyGrid, planner: RrtPlanner, result: _core.PlannerResult,
+def planning_run(grid: _core.OccupancyGrid, planner: Planner, result: _core.PlannerResult,
                  spec: PlanningConfig, mapped: _core.LogOddsGrid | None = None, **source: Any) -> PlanningRun:
     """What one planning call on ``grid`` gives; planned on a mapped grid, also its log-odds and the
     length of the path through unknown cells. ``source``: frame and map_file of a map read from a file."""
@@ -188,6 +197,6 @@ def shortest_path(grid: _core.OccupancyGrid, start, goal) -> tuple[float, np.nda
     return float(optimum.length), np.asarray(optimum.path).reshape(-1, 2)
 
 
-__all__ = ["PlannerSettings", "PlanningRun", "RrtPlanner",
+__all__ = ["PlannerSettings", "PlanningRun", "Planner", "RrtPlanner",
            "mapped_grid", "plan", "planning_grid", "run_planning", "tree_vertices",
            "shortest_path"]
