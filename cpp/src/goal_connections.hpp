@@ -78,7 +78,7 @@ public:
         auto points = tree.path_to_root(static_cast<std::size_t>(best_));
         std::reverse(points.begin(), points.end());
         if (points.back() != p_.goal.state) points.push_back(p_.goal.state);
-        set_solved_path(r, points);
+        p_.space.set_path(r, points);
     }
 
 private:

@@ -1,5 +1,7 @@
 #include "gridnav/informed_rrt_star.hpp"
 
+#include "gridnav/pose_planner.hpp"
+
 #include "rrt_star_search.hpp"
 
 namespace gridnav {
@@ -10,5 +12,6 @@ void informed_rrt_star(const Problem& problem, std::mt19937_64& rng, PlannerResu
 }
 
 template void informed_rrt_star<PointProblem>(const PointProblem&, std::mt19937_64&, PlannerResult&);
+template void informed_rrt_star<PoseProblem>(const PoseProblem&, std::mt19937_64&, PlannerResult&);
 
 }  // namespace gridnav

@@ -6,6 +6,7 @@
 
 #include "gridnav/any_angle_planner.hpp"
 #include "gridnav/informed_rrt_star.hpp"
+#include "gridnav/pose_planner.hpp"
 #include "gridnav/rrt.hpp"
 #include "gridnav/rrt_connect.hpp"
 #include "gridnav/rrt_star.hpp"
@@ -27,23 +28,23 @@ const std::vector<PlannerInfo>& registry() {
     static const std::vector<PlannerInfo> planners = {
         {PlannerType::Rrt, "rrt", {}, "RRT", PlannerKind::SingleTree, false,
          with(kSamplingOptions, {"goal_bias", "goal_radius"}),
-         "RRT (LaValle 1998): one tree from the start, goal-biased; its first path is its answer", &rrt<PointProblem>},
+         "RRT (LaValle 1998): one tree from the start, goal-biased; its first path is its answer", &rrt<PointProblem>, &rrt<PoseProblem>},
         {PlannerType::RrtStar, "rrt-star", {"rrt*", "rrtstar"}, "RRT*", PlannerKind::SingleTree, true,
          with(kSamplingOptions, {"goal_bias", "goal_radius", "gamma"}),
          "RRT* (Karaman & Frazzoli 2011): RRT that rewires its tree, shortening the path while it runs",
-         &rrt_star<PointProblem>},
+         &rrt_star<PointProblem>, &rrt_star<PoseProblem>},
         {PlannerType::RrtConnect, "rrt-connect", {"rrtconnect"}, "RRT-Connect", PlannerKind::TwoTrees, false,
          kSamplingOptions,
          "RRT-Connect (Kuffner & LaValle 2000): a tree from the start and one from the goal, joined exactly",
-         &rrt_connect<PointProblem>},
+         &rrt_connect<PointProblem>, &rrt_connect<PoseProblem>},
         {PlannerType::InformedRrtStar, "informed-rrt-star", {"informed-rrt*", "informedrrtstar"}, "Informed RRT*",
          PlannerKind::SingleTree, true, with(kSamplingOptions, {"goal_bias", "goal_radius", "gamma"}),
          "Informed RRT* (Gammell et al. 2014): RRT* that samples only where a shorter path can lie, once it has one",
-         &informed_rrt_star<PointProblem>},
+         &informed_rrt_star<PointProblem>, &informed_rrt_star<PoseProblem>},
         {PlannerType::AnyAngle, "any-angle", {"anyangle"}, "any-angle optimum", PlannerKind::ExactSearch, false,
          {"robot_radius", "seed", "shortcut"},
          "the exact shortest path of straight segments (A* on the visibility graph of the obstacles' corners)",
-         &any_angle_plan},
+         &any_angle_plan, nullptr},
     };
     return planners;
 }

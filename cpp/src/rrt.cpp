@@ -1,5 +1,7 @@
 #include "gridnav/rrt.hpp"
 
+#include "gridnav/pose_planner.hpp"
+
 #include "goal_connections.hpp"
 #include "search_tree.hpp"
 
@@ -59,5 +61,6 @@ void rrt(const Problem& problem, std::mt19937_64& rng, PlannerResult& result) {
 }
 
 template void rrt<PointProblem>(const PointProblem&, std::mt19937_64&, PlannerResult&);
+template void rrt<PoseProblem>(const PoseProblem&, std::mt19937_64&, PlannerResult&);
 
 }  // namespace gridnav

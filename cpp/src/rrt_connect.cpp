@@ -1,5 +1,7 @@
 #include "gridnav/rrt_connect.hpp"
 
+#include "gridnav/pose_planner.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <utility>
@@ -62,7 +64,7 @@ public:
         std::reverse(points.begin(), points.end());
         const std::vector<State> to_goal = goal_side_.tree.path_to_root(best_goal_);
         points.insert(points.end(), to_goal.begin() + 1, to_goal.end());
-        set_solved_path(r_, points);
+        p_.space.set_path(r_, points);
     }
 
 private:
@@ -79,11 +81,16 @@ private:
 
     // Steer from vertex i toward `target` by at most the step; the new vertex, or kNone when its
     // motion is invalid.
+    // The goal tree's edges are driven from child to parent, so it steers backward along the curve from
+    // the target to the vertex (the same as forward for the point space), and its costs run to the goal.
     std::size_t step_toward(Side& side, std::size_t i, const State& target) {
         const State x = side.tree.point(i);
-        const State x_new = p_.space.steer(x, target, p_.space.distance(x, target), p_.options.step);
+        const double step = p_.options.step;
+        const State x_new = side.from_start ? p_.space.steer(x, target, p_.space.distance(x, target), step)
+                                            : p_.space.steer_back(x, target, p_.space.distance(target, x), step);
         if (!motion_valid(side, x, x_new)) return kNone;
-        return side.tree.add(x_new, static_cast<long long>(i), side.tree.cost(i) + p_.space.distance(x, x_new));
+        const double edge = side.from_start ? p_.space.distance(x, x_new) : p_.space.distance(x_new, x);
+        return side.tree.add(x_new, static_cast<long long>(i), side.tree.cost(i) + edge);
     }
 
     // Connect: steps toward `target` until the tree reaches it (its vertex there) or a motion is
@@ -132,5 +139,6 @@ void rrt_connect(const Problem& problem, std::mt19937_64& rng, PlannerResult& re
 }
 
 template void rrt_connect<PointProblem>(const PointProblem&, std::mt19937_64&, PlannerResult&);
+template void rrt_connect<PoseProblem>(const PoseProblem&, std::mt19937_64&, PlannerResult&);
 
 }  // namespace gridnav

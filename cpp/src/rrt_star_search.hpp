@@ -31,7 +31,7 @@ public:
     RrtStarSearch(const Problem& p, std::mt19937_64& rng, PlannerResult& r)
         : p_(p), o_(p.options), rng_(rng), r_(r), tree_(p.space, p.options.nearest), goal_(p),
           informed_set_(p.start, p.goal.state), free_measure_(p.space.free_measure()),
-          gamma_(resolved_rrt_star_gamma(p.options, free_measure_)) {
+          gamma_(resolved_rrt_star_gamma(p.options, free_measure_, Space::kDimension)) {
         tree_.add(p.start, -1, 0.0);
         goal_.offer(tree_, 0);
         goal_.update(tree_, 0, r_);
@@ -80,7 +80,7 @@ private:
         const State x_new = p_.space.steer(x_near, x_rand, d, o_.step);
         if (!p_.validity.motion_valid(x_near, x_new)) return -1;
         // Choose the parent: the cheapest valid motion to x_new among the neighbours.
-        tree_.near(x_new, rrt_star_radius(gamma_, tree_.size(), o_.step), neighbours_);
+        tree_.near(x_new, rrt_star_radius(gamma_, tree_.size(), o_.step, Space::kDimension), neighbours_);
         const bool near_ok = can_improve(i_near);
         long long parent = near_ok ? static_cast<long long>(i_near) : -1;
         double c_min = near_ok ? tree_.cost(i_near) + dist(x_near, x_new) : std::numeric_limits<double>::infinity();
@@ -140,7 +140,7 @@ private:
         // fewer vertices in a smaller region, the same density.
         if (!o_.gamma.has_value()) {
             const double measure = std::min(informed_set_.measure(goal_.best_length()), free_measure_);
-            if (measure > 0.0) gamma_ = default_rrt_star_gamma(measure);
+            if (measure > 0.0) gamma_ = default_rrt_star_gamma(measure, Space::kDimension);
         }
     }
 

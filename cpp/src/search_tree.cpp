@@ -11,6 +11,7 @@
 
 #include "gridnav/memory_budget.hpp"
 #include "gridnav/point_space.hpp"
+#include "gridnav/se2_space.hpp"
 
 namespace gridnav::detail {
 
@@ -176,5 +177,6 @@ TreeArrays Tree<Space>::arrays() const {
 }
 
 template class Tree<PointSpace>;
+template class Tree<Se2Space>;
 
 }  // namespace gridnav::detail

@@ -13,5 +13,7 @@ template <class Problem>
 void informed_rrt_star(const Problem& problem, std::mt19937_64& rng, PlannerResult& result);
 
 extern template void informed_rrt_star<PointProblem>(const PointProblem&, std::mt19937_64&, PlannerResult&);
+struct PoseProblem;  // pose_planner.hpp
+extern template void informed_rrt_star<PoseProblem>(const PoseProblem&, std::mt19937_64&, PlannerResult&);
 
 }  // namespace gridnav

@@ -12,6 +12,7 @@ namespace gridnav {
 
 struct PlannerResult;
 struct PointProblem;
+struct PoseProblem;
 
 enum class PlannerType { Rrt, RrtStar, RrtConnect, InformedRrtStar, AnyAngle };
 
@@ -29,6 +30,8 @@ enum class PlannerKind {
 // Runs one planner on one valid query (start and goal checked): fills the result's status, stop
 // reason, path, iterations, trees and improvements.
 using PointPlannerRun = void (*)(const PointProblem& problem, std::mt19937_64& rng, PlannerResult& result);
+// The same for a robot with a heading (pose_planner.hpp).
+using PosePlannerRun = void (*)(const PoseProblem& problem, std::mt19937_64& rng, PlannerResult& result);
 
 struct PlannerInfo {
     PlannerType type;
@@ -39,7 +42,8 @@ struct PlannerInfo {
     bool anytime;                      // improves its path while it runs: keep_running's default
     std::vector<std::string> options;  // the options of PlannerOptions it reads, as Python spells them
     const char* summary;               // one line for --help: what it does, after whom
-    PointPlannerRun run;
+    PointPlannerRun run;          // nullptr: the planner does not plan for a point robot
+    PosePlannerRun run_poses;     // nullptr: it does not plan poses (a heading, a footprint, a motion model)
 };
 
 // Every planner, in the order of the enumerators.

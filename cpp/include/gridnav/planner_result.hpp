@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/se2_curve.hpp"
 #include "gridnav/types.hpp"
 
 namespace gridnav {
@@ -53,6 +54,17 @@ struct ShortcutReport {
     double time_s = 0.0;  // seconds the shortcut took, included in elapsed_s
 };
 
+// The path of a robot with a heading (the pose planners, se2_space.hpp) as it drives it. `curve` is
+// exact: its start and segments rebuild every pose (se2_curve.hpp); `samples` are poses along it for
+// pictures and checks, at most `spacing` apart (in length; in radians along a turn in place).
+struct PosePath {
+    Curve curve;
+    std::vector<CurvePoint> samples;
+    double spacing = 0.0;
+    double travelled = 0.0;      // the distance the reference point drives; the result's path_length is the cost
+    int direction_changes = 0;   // forward <-> reverse
+};
+
 // Times are seconds from the start of plan() unless said otherwise; setup_s adds the planner's
 // construction, so the time to a first solution including the set-up is setup_s + time_to_first_solution_s.
 struct PlannerResult {
@@ -74,6 +86,9 @@ struct PlannerResult {
     std::optional<std::vector<Improvement>> convergence;
     std::optional<double> gamma;              // RRT* and Informed RRT*: the radius constant used last
     std::optional<ShortcutReport> shortcut;   // when options.shortcut is on and a path was found
+    // The pose planners: the path as curves; `path` then holds the positions of its samples, and
+    // path_length its cost under the motion model (its length, for the models without cost factors).
+    std::optional<PosePath> poses;
 };
 
 // Records a best length of `length` found after `iteration` samples, `time_s` seconds into the call:

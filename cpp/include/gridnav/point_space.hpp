@@ -5,9 +5,11 @@
 // (planning_problem.hpp); every planner is written against the members below.
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "gridnav/free_cell_sampler.hpp"
 #include "gridnav/informed_sampling.hpp"
+#include "gridnav/planner_result.hpp"
 #include "gridnav/types.hpp"
 
 namespace gridnav {
@@ -35,6 +37,13 @@ public:
     static State steer(const State& from, const State& to, double d, double step) {
         return d <= step ? to : State(from + (to - from) * (step / d));
     }
+
+    // The goal tree's steer of RRT-Connect (se2_space.hpp): from `to` toward `from` by at most `step`,
+    // which for straight motions is steer itself.
+    static State steer_back(const State& to, const State& from, double d, double step) { return steer(to, from, d, step); }
+
+    // The result's path through `points` (from the start to exactly the goal) and its length.
+    static void set_path(PlannerResult& r, const std::vector<State>& points) { set_solved_path(r, points); }
 
     // SampleFree: a point drawn uniformly from the free cells' area (FreeCellSampler::sample); false
     // when the bounded number of draws all failed.

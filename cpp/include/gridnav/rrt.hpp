@@ -18,5 +18,7 @@ template <class Problem>
 void rrt(const Problem& problem, std::mt19937_64& rng, PlannerResult& result);
 
 extern template void rrt<PointProblem>(const PointProblem&, std::mt19937_64&, PlannerResult&);
+struct PoseProblem;  // pose_planner.hpp
+extern template void rrt<PoseProblem>(const PoseProblem&, std::mt19937_64&, PlannerResult&);
 
 }  // namespace gridnav

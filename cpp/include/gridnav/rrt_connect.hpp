@@ -27,5 +27,7 @@ template <class Problem>
 void rrt_connect(const Problem& problem, std::mt19937_64& rng, PlannerResult& result);
 
 extern template void rrt_connect<PointProblem>(const PointProblem&, std::mt19937_64&, PlannerResult&);
+struct PoseProblem;  // pose_planner.hpp
+extern template void rrt_connect<PoseProblem>(const PoseProblem&, std::mt19937_64&, PlannerResult&);
 
 }  // namespace gridnav

@@ -14,6 +14,8 @@ template <class Problem>
 void rrt_star(const Problem& problem, std::mt19937_64& rng, PlannerResult& result);
 
 extern template void rrt_star<PointProblem>(const PointProblem&, std::mt19937_64&, PlannerResult&);
+struct PoseProblem;  // pose_planner.hpp
+extern template void rrt_star<PoseProblem>(const PoseProblem&, std::mt19937_64&, PlannerResult&);
 
 // The RRT* radius constant from the free measure mu (world units^2): 1.1 times the bound
 // gamma* = 2 (1 + 1/d)^(1/d) (mu / zeta_d)^(1/d) of Karaman & Frazzoli (IJRR 2011, Thm. 34 and 38),
@@ -28,5 +30,12 @@ double resolved_rrt_star_gamma(const PlannerOptions& options, double free_measur
 
 // min(gamma sqrt(log n / n), step), 0 for n <= 1 (portable_log: the same bits with any math library).
 double rrt_star_radius(double gamma, std::size_t n, double step);
+
+// The same in `dimension` 2 or 3 (the pose space: x, y, yaw): gamma* = 2 (1 + 1/d)^(1/d)
+// (mu / zeta_d)^(1/d) with zeta_3 = 4 pi / 3, times 1.1, and r = min(gamma (log n / n)^(1/d), step).
+// Dimension 2 is the functions above, bit for bit.
+double default_rrt_star_gamma(double measure, int dimension);
+double resolved_rrt_star_gamma(const PlannerOptions& options, double free_measure, int dimension);
+double rrt_star_radius(double gamma, std::size_t n, double step, int dimension);
 
 }  // namespace gridnav

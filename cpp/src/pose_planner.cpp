@@ -1,0 +1,81 @@
+#include "gridnav/pose_planner.hpp"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "gridnav/grid_geometry.hpp"
+
+namespace gridnav {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const OccupancyGrid& checked(const OccupancyGrid& grid, const Robot& robot, const PlannerOptions& options) {
+    validate(options);
+    validate(robot.motion);
+    if (!planner_info(options.planner).run_poses) {
+        throw std::invalid_argument(std::string("PosePlanner: planner '") + planner_type_name(options.planner) +
+                                    "' plans for a point robot only, not for a robot with a heading");
+    }
+    if (!(robot.check_tolerance > 0.0) || !std::isfinite(robot.check_tolerance)) {
+        throw std::invalid_argument("PosePlanner: check_tolerance must be finite and > 0, got " +
+                                    format_number(robot.check_tolerance));
+    }
+    return grid;
+}
+
+// Why a pose cannot be planned from or to; empty when it can.
+std::string pose_problem(const OccupancyGrid& grid, const FootprintChecker& checker, const Pose2& p, const char* what) {
+    const std::string at = std::string(what) + " (" + format_number(p.x) + ", " + format_number(p.y) + ", yaw " +
+                           format_number(p.yaw) + ")";
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) return at + " is not finite";
+    if (!grid.geometry().contains_point(p.x, p.y)) return at + " lies outside the map";
+    if (!checker.pose_free(p)) return at + ": the footprint there overlaps an occupied cell or leaves the map";
+    return "";
+}
+
+}  // namespace
+
+PosePlanner::PosePlanner(const OccupancyGrid& grid, const Robot& robot, const PlannerOptions& options)
+    : grid_(&checked(grid, robot, options)),
+      robot_(robot),
+      options_(options),
+      free_cells_(grid),
+      space_(free_cells_, robot_.motion),
+      checker_(grid, robot_.footprint, robot_.check_tolerance),
+      validity_(space_, checker_) {
+    // The construction is timed from its first member: the free cells and the checker's tables.
+    setup_s_ = 0.0;
+}
+
+PlannerResult PosePlanner::plan(const Pose2& start, const Pose2& goal) const {
+    const Clock::time_point started = Clock::now();
+    const PlannerOptions& o = options_;
+    const PlanningBudget budget(o.max_iterations, o.time_limit_s, started);
+    PlannerResult r;
+    r.setup_s = setup_s_;
+    r.path.resize(0, 2);
+    r.message = pose_problem(*grid_, checker_, start, "start");
+    if (r.message.empty()) {
+        r.message = pose_problem(*grid_, checker_, goal, "goal");
+        if (!r.message.empty()) r.status = PlannerStatus::InvalidGoal;
+    } else {
+        r.status = PlannerStatus::InvalidStart;
+    }
+    if (!r.message.empty()) {
+        r.elapsed_s = budget.seconds();
+        return r;
+    }
+    const PlannerInfo& planner = info();
+    if (planner.kind != PlannerKind::ExactSearch) r.convergence.emplace();
+    const PoseProblem problem{{space_, validity_, start, StateGoal<Pose2>{goal, o.goal_radius}, budget, o}};
+    std::mt19937_64 rng(o.seed);
+    planner.run_poses(problem, rng, r);
+    r.elapsed_s = budget.seconds();
+    return r;
+}
+
+}  // namespace gridnav
