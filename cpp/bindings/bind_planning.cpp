@@ -146,6 +146,8 @@ py::tuple registry_tuple() {
         d["aliases"] = names_tuple(p.aliases);
         d["title"] = p.title;
         d["kind"] = planner_kind_name(p.kind);
+        d["point"] = p.run != nullptr;
+        d["poses"] = p.run_poses != nullptr;
         d["anytime"] = p.anytime;
         d["options"] = names_tuple(p.options);
         d["summary"] = p.summary;
@@ -186,8 +188,9 @@ void bind_planning(py::module_& m) {
     m.attr("NEAREST_NEIGHBORS") = names_tuple(nearest_neighbors_names());
 
     m.def("planner_registry", &registry_tuple,
-          "The planners, in order: one dict each with name, aliases, title, kind ('single-tree', 'two-trees' or\n"
-          "'exact-search'), anytime (improves its path while it runs: keep_running's default), options (the\n"
+          "The planners, in order: one dict each with name, aliases, title, kind ('single-tree', 'two-trees',\n"
+          "'exact-search' or 'lattice-search'), point and poses (whether it plans for a point robot, and for a\n"
+          "robot with a heading), anytime (improves its path while it runs: keep_running's default), options (the\n"
           "options it reads) and summary (one line). The one table the Python package derives its planner\n"
           "choices, traits and help from.");
     m.def("planner_defaults", &defaults_dict,

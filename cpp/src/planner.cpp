@@ -36,6 +36,7 @@ std::string planner_endpoint_problem(const OccupancyGrid& grid, const Vector2& p
 // then checked as it grows instead (Tree::add); so is a run with no iteration budget.
 void require_tree_memory(const PlannerOptions& o) {
     const PlannerKind kind = planner_info(o.planner).kind;
+    if (kind == PlannerKind::LatticeSearch) return;
     if (kind == PlannerKind::ExactSearch || std::isfinite(o.time_limit_s) || !o.max_iterations) return;
     const double trees = kind == PlannerKind::TwoTrees ? 2.0 : 1.0;
     const double vertices = trees * (static_cast<double>(*o.max_iterations) + 1.0);
@@ -48,6 +49,10 @@ void require_tree_memory(const PlannerOptions& o) {
 // The planner's own grid: the inflated copy when robot_radius > 0, none otherwise. Validates first.
 std::unique_ptr<const OccupancyGrid> inflated_copy(const OccupancyGrid& grid, const PlannerOptions& options) {
     validate(options);
+    if (!planner_info(options.planner).run) {
+        throw std::invalid_argument(std::string("Planner: planner '") + planner_type_name(options.planner) +
+                                    "' plans for a robot with a heading: give it a robot (footprint and motion model)");
+    }
     require_tree_memory(options);
     if (options.robot_radius == 0.0) return nullptr;
     return std::make_unique<const OccupancyGrid>(inflate_obstacles(grid, options.robot_radius));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "gridnav/any_angle_planner.hpp"
+#include "gridnav/hybrid_a_star.hpp"
 #include "gridnav/informed_rrt_star.hpp"
 #include "gridnav/pose_planner.hpp"
 #include "gridnav/rrt.hpp"
@@ -45,6 +46,11 @@ const std::vector<PlannerInfo>& registry() {
          {"robot_radius", "seed", "shortcut"},
          "the exact shortest path of straight segments (A* on the visibility graph of the obstacles' corners)",
          &any_angle_plan, nullptr},
+        {PlannerType::HybridAStar, "hybrid-a-star", {"hybrid-astar", "hybridastar", "hybrid-a*"}, "Hybrid A*",
+         PlannerKind::LatticeSearch, false, {"max_iterations", "time_limit"},
+         "Hybrid A* (Dolgov et al. 2008): A* over (x, y, heading) cells with the robot's arcs, ended by the exact "
+         "curve to the goal; deterministic, for a robot with a heading",
+         nullptr, &hybrid_a_star},
     };
     return planners;
 }
@@ -121,6 +127,7 @@ const char* planner_kind_name(PlannerKind kind) {
     switch (kind) {
         case PlannerKind::SingleTree: return "single-tree";
         case PlannerKind::TwoTrees: return "two-trees";
+        case PlannerKind::LatticeSearch: return "lattice-search";
         default: return "exact-search";
     }
 }

@@ -2,6 +2,8 @@
 
 #include "gridnav/portable_random.hpp"
 
+#include <utility>
+
 namespace gridnav {
 
 namespace {
@@ -42,18 +44,11 @@ bool Se2Space::sample_free(std::mt19937_64& rng, State& out) const {
     return true;
 }
 
-void Se2Space::set_path(PlannerResult& r, const std::vector<State>& points) const {
+void set_pose_path(PlannerResult& r, Curve curve, const MotionModel& model, double spacing) {
     PosePath path;
-    path.curve.start = points.front();
-    double cost = 0.0;
-    for (std::size_t i = 1; i < points.size(); ++i) {
-        const Curve piece = curve(points[i - 1], points[i]);
-        cost += curve_cost(*model_, piece);
-        path.curve.segments.insert(path.curve.segments.end(), piece.segments.begin(), piece.segments.end());
-    }
-    // A quarter of a cell: the pictures' outlines and the independent checks read the poses this dense.
-    path.spacing = free_cells_->grid().geometry().resolution() / 4.0;
-    path.samples = sample_curve(path.curve, path.spacing);
+    path.curve = std::move(curve);
+    path.spacing = spacing;
+    path.samples = sample_curve(path.curve, spacing);
     path.travelled = path.curve.length();
     path.direction_changes = direction_changes(path.curve);
     r.status = PlannerStatus::Solved;
@@ -62,8 +57,19 @@ void Se2Space::set_path(PlannerResult& r, const std::vector<State>& points) cons
         r.path(static_cast<Eigen::Index>(i), 0) = path.samples[i].pose.x;
         r.path(static_cast<Eigen::Index>(i), 1) = path.samples[i].pose.y;
     }
-    r.path_length = cost;
+    r.path_length = curve_cost(model, path.curve);
     r.poses = std::move(path);
+}
+
+void Se2Space::set_path(PlannerResult& r, const std::vector<State>& points) const {
+    Curve joined;
+    joined.start = points.front();
+    for (std::size_t i = 1; i < points.size(); ++i) {
+        const Curve piece = curve(points[i - 1], points[i]);
+        joined.segments.insert(joined.segments.end(), piece.segments.begin(), piece.segments.end());
+    }
+    // A quarter of a cell: the pictures' outlines and the independent checks read the poses this dense.
+    set_pose_path(r, std::move(joined), *model_, free_cells_->grid().geometry().resolution() / 4.0);
 }
 
 double Se2Space::free_measure() const {

@@ -14,7 +14,7 @@ struct PlannerResult;
 struct PointProblem;
 struct PoseProblem;
 
-enum class PlannerType { Rrt, RrtStar, RrtConnect, InformedRrtStar, AnyAngle };
+enum class PlannerType { Rrt, RrtStar, RrtConnect, InformedRrtStar, AnyAngle, HybridAStar };
 
 // OMPL's nearest-neighbour structures. GNAT and Linear are exact (Linear is the brute-force
 // oracle); SqrtApprox is approximate and may pick another vertex than the nearest.
@@ -25,6 +25,7 @@ enum class PlannerKind {
     SingleTree,     // a tree grown from the start, which reaches the goal within goal_radius
     TwoTrees,       // a tree from the start and one from the goal, joined exactly
     ExactSearch,    // no samples, no budget: a complete search that ends with the optimum or a proof of none
+    LatticeSearch,  // no samples: a deterministic search over a lattice of motions, under the budgets
 };
 
 // Runs one planner on one valid query (start and goal checked): fills the result's status, stop
@@ -59,7 +60,7 @@ PlannerType planner_type_from_name(const std::string& name);
 NearestNeighborsType nearest_neighbors_from_name(const std::string& name);
 const char* planner_type_name(PlannerType type);
 const char* nearest_neighbors_name(NearestNeighborsType type);
-const char* planner_kind_name(PlannerKind kind);  // "single-tree", "two-trees", "exact-search"
+const char* planner_kind_name(PlannerKind kind);  // "single-tree", "two-trees", "exact-search", "lattice-search"
 // Every canonical name, in the order of the enumerators.
 std::vector<std::string> planner_type_names();
 std::vector<std::string> nearest_neighbors_names();

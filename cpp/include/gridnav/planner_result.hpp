@@ -89,6 +89,8 @@ struct PlannerResult {
     // The pose planners: the path as curves; `path` then holds the positions of its samples, and
     // path_length its cost under the motion model (its length, for the models without cost factors).
     std::optional<PosePath> poses;
+    // Hybrid A*: the poses it expanded, in the order it expanded them (N, 3).
+    std::optional<StateRows> expanded;
 };
 
 // Records a best length of `length` found after `iteration` samples, `time_s` seconds into the call:

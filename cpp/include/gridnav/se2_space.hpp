@@ -39,6 +39,10 @@ private:
     InformedSampler positions_;
 };
 
+// Sets `r` solved with `curve` as its path (PlannerResult::poses; `path` the positions of its samples,
+// `spacing` apart at most) and the curve's cost under `model` as path_length.
+void set_pose_path(PlannerResult& r, Curve curve, const MotionModel& model, double spacing);
+
 class Se2Space {
 public:
     using State = Pose2;

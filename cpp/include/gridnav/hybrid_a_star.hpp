@@ -1,0 +1,36 @@
+#pragma once
+// Hybrid A* (Dolgov, Thrun, Montemerlo & Diebel 2008, "Practical search techniques in path planning for
+// autonomous driving"): A* over cells of (x, y, heading) whose nodes keep the continuous pose they were
+// reached at. Successors are the motion primitives of the robot's model: arcs at the turning radius to
+// the left and right and a straight piece, forward (and in reverse for Reeds-Shepp); for a robot that
+// turns in place, turns by one heading bin and the straight piece. Each primitive is checked with the
+// certified footprint check (footprint_check.hpp). An analytic expansion tries the model's exact
+// cheapest curve to the goal (Dubins, Reeds-Shepp) from the nodes it expands, and ends the search when
+// that curve is collision-free: the path ends exactly at the goal pose.
+//
+// The heuristic is the larger of two lower bounds of the cost to go: the cost of the model's cheapest
+// curve to the goal without obstacles, and the obstacle-aware distance of the position to the goal's
+// in the plane, computed once per query by Dijkstra over the free cells (8 neighbours) and divided by
+// 1.0824, the largest ratio of an 8-neighbour path's length to the straight distance it covers, so
+// that it stays below the length of any path through the free cells.
+//
+// Deterministic: no random draws, ties in the open list go to the node made first. It is complete on
+// its lattice (the search ends with a path or a proof that the lattice holds none, stop reason
+// search_complete) unless a budget ends it first: options.max_iterations counts expansions.
+#include <random>
+
+#include "gridnav/planner_result.hpp"
+
+namespace gridnav {
+
+struct PoseProblem;
+
+// The heading bins of the search: 72, five degrees each, as Nav2's Smac Hybrid-A* by default.
+inline constexpr int kHybridHeadingBins = 72;
+
+// Runs Hybrid A* on `problem` (the generator is not used: the search is deterministic). Fills the
+// result's status, stop reason, iterations (expansions), convergence (its one solution), the path as
+// poses (PlannerResult::poses), `tree` (the expanded nodes: poses and parents) and `expanded` cells.
+void hybrid_a_star(const PoseProblem& problem, std::mt19937_64& rng, PlannerResult& result);
+
+}  // namespace gridnav
