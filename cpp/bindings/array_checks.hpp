@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/se2_curve.hpp"
 #include "gridnav/grid_geometry.hpp"
 #include "gridnav/types.hpp"
 
@@ -93,6 +94,17 @@ inline Vector2 point2(py::handle obj, const char* fn, const char* arg) {
     check_shape(a, {2}, fn, arg);
     const Vector2 p(a.data()[0], a.data()[1]);
     if (!p.allFinite()) throw py::value_error(where(fn, arg) + " must be finite, got " + format_point(p.x(), p.y()));
+    return p;
+}
+
+// A pose (x, y, yaw): three finite numbers.
+inline Pose2 pose3(py::handle obj, const char* fn, const char* arg) {
+    CArray<double> a = numeric_array<double>(obj, fn, arg);
+    check_shape(a, {3}, fn, arg);
+    const Pose2 p{a.data()[0], a.data()[1], a.data()[2]};
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) {
+        throw py::value_error(where(fn, arg) + " must be a pose (x, y, yaw) of finite numbers");
+    }
     return p;
 }
 

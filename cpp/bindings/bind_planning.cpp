@@ -17,6 +17,7 @@
 #include "gridnav/any_angle_optimum.hpp"
 #include "gridnav/distance_transform.hpp"
 #include "gridnav/planner.hpp"
+#include "gridnav/pose_planner.hpp"
 #include "gridnav/planner_registry.hpp"
 #include "gridnav/rrt_star.hpp"
 #include "gridnav/segment_check.hpp"
@@ -126,6 +127,33 @@ py::array_t<T> vector_array(const std::vector<T>& v) {
     return out;
 }
 
+// Invalid starts and goals are statuses in C++; to Python they are bad arguments.
+PlannerResult checked_pose_plan(const PosePlanner& planner, py::handle start, py::handle goal) {
+    const char* fn = "PosePlanner.plan";
+    const Pose2 s = pose3(start, fn, "start");
+    const Pose2 g = pose3(goal, fn, "goal");
+    PlannerResult r;
+    {
+        py::gil_scoped_release release;
+        r = planner.plan(s, g);
+    }
+    if (r.status == PlannerStatus::InvalidStart || r.status == PlannerStatus::InvalidGoal) {
+        throw py::value_error(std::string(fn) + ": " + r.message);
+    }
+    return r;
+}
+
+py::array_t<double> poses_array(const std::vector<CurvePoint>& points) {
+    py::array_t<double> out({static_cast<py::ssize_t>(points.size()), static_cast<py::ssize_t>(3)});
+    double* o = out.mutable_data();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        o[3 * i] = points[i].pose.x;
+        o[3 * i + 1] = points[i].pose.y;
+        o[3 * i + 2] = points[i].pose.yaw;
+    }
+    return out;
+}
+
 // Python's repr of a float: 617.49, nan, inf.
 std::string float_repr(double v) { return py::repr(py::float_(v)); }
 
@@ -214,6 +242,52 @@ void bind_planning(py::module_& m) {
         .def_readonly("length_before", &ShortcutReport::length_before, "Its length.")
         .def_readonly("time_s", &ShortcutReport::time_s, "Seconds the shortcut took; included in elapsed_s.");
 
+    py::class_<PosePath>(m, "PosePath",
+                         "The path of a robot with a heading as it drives it (fresh copies on every access). The\n"
+                         "segments rebuild it exactly from `start`: a kind ('left', 'straight', 'right',\n"
+                         "'turn-in-place'), a signed length (< 0: in reverse; the signed angle in radians for a\n"
+                         "turn in place) and the turning radius (0 unless an arc), as se2_curve.hpp defines them.")
+        .def_property_readonly("start", [](const PosePath& p) { return py::make_tuple(p.curve.start.x, p.curve.start.y, p.curve.start.yaw); },
+                               "(x, y, yaw) the path starts at.")
+        .def_property_readonly("kinds",
+                               [](const PosePath& p) {
+                                   py::list out;
+                                   for (const CurveSegment& s : p.curve.segments) out.append(segment_kind_name(s.kind));
+                                   return py::tuple(out);
+                               },
+                               "tuple of str (K,): each segment's kind.")
+        .def_property_readonly("lengths",
+                               [](const PosePath& p) {
+                                   std::vector<double> v;
+                                   for (const CurveSegment& s : p.curve.segments) v.push_back(s.length);
+                                   return vector_array(v);
+                               },
+                               "float64 (K,): each segment's signed length (radians for a turn in place).")
+        .def_property_readonly("radii",
+                               [](const PosePath& p) {
+                                   std::vector<double> v;
+                                   for (const CurveSegment& s : p.curve.segments) v.push_back(s.radius);
+                                   return vector_array(v);
+                               },
+                               "float64 (K,): each segment's turning radius (0 unless an arc).")
+        .def_property_readonly("poses", [](const PosePath& p) { return poses_array(p.samples); },
+                               "float64 (N, 3): poses along the path, at most `spacing` apart, every segment's end\n"
+                               "included; the first is the start and the last exactly the goal.")
+        .def_property_readonly("directions",
+                               [](const PosePath& p) {
+                                   std::vector<std::int8_t> v;
+                                   for (const CurvePoint& c : p.samples) v.push_back(static_cast<std::int8_t>(c.direction));
+                                   return vector_array(v);
+                               },
+                               "int8 (N,): the direction driven at each pose: 1 forward, -1 in reverse, 0 turning in place.")
+        .def_readonly("spacing", &PosePath::spacing, "The poses' spacing at most (world units; radians in a turn in place).")
+        .def_readonly("travelled", &PosePath::travelled, "The distance the reference point drives.")
+        .def_readonly("direction_changes", &PosePath::direction_changes, "Changes between forward and reverse.")
+        .def("__repr__", [](const PosePath& p) {
+            return "PosePath(segments=" + std::to_string(p.curve.segments.size()) + ", travelled=" + float_repr(p.travelled) +
+                   ", direction_changes=" + std::to_string(p.direction_changes) + ")";
+        });
+
     py::class_<PlannerResult>(m, "PlannerResult",
                               "What one planning call found: a core every planner fills, and the parts that apply\n"
                               "to its planner only (None elsewhere). Arrays are fresh copies on every access.")
@@ -261,6 +335,16 @@ void bind_planning(py::module_& m) {
                       "The RRT* radius constant used last (RRT*, Informed RRT*: the informed set's); None otherwise.")
         .def_readonly("shortcut", &PlannerResult::shortcut,
                       "ShortcutReport (the planner's own path) when the shortcut ran; None otherwise.")
+        .def_readonly("poses", &PlannerResult::poses,
+                      "PosePath (the path as the robot drives it: exact segments and sampled poses) for a robot\n"
+                      "with a heading (PosePlanner) when solved; None otherwise.")
+        .def_property_readonly(
+            "expanded",
+            [](const PlannerResult& r) -> std::optional<py::array_t<double>> {
+                if (!r.expanded) return std::nullopt;
+                return matrix_array(*r.expanded);
+            },
+            "float64 (N, 3): the poses Hybrid A* expanded, in order; None for the other planners.")
         .def("__repr__", [](const PlannerResult& r) {
             return std::string("PlannerResult(status='") + status_name(r.status) + "', path_length=" +
                    float_repr(r.path_length) + ", iterations=" + std::to_string(r.iterations) + ")";
@@ -313,6 +397,40 @@ void bind_planning(py::module_& m) {
     def_option(planner, "robot_radius", &PlannerOptions::robot_radius, "The radius the obstacles were inflated by.");
     def_option(planner, "seed", &PlannerOptions::seed, "The generator's seed.");
     def_option(planner, "shortcut", &PlannerOptions::shortcut, "Whether the path is shortcut after planning.");
+
+    py::class_<PosePlanner> pose_planner(
+        m, "PosePlanner",
+        "A planner of the registry for a robot with a heading: its footprint (Footprint) and motion model\n"
+        "(MotionModel) on an OccupancyGrid. RRT, RRT*, Informed RRT* and RRT-Connect on the poses, steering\n"
+        "along the model's exact cheapest curves, and Hybrid A*; every motion certified collision-free for\n"
+        "the footprint by FootprintChecker (check_tolerance: its bound along arcs, world units, > 0).");
+    pose_planner.def(
+        py::init([](const OccupancyGrid& grid, const Footprint& footprint, const MotionModel& motion,
+                    const std::string& planner, const std::string& nearest, double step, double goal_bias,
+                    double goal_radius, py::handle max_iterations, double time_limit, std::optional<bool> keep_running,
+                    std::optional<double> gamma, py::handle seed, double check_tolerance) {
+            const PlannerOptions o = make_options(planner, nearest, step, goal_bias, goal_radius, max_iterations,
+                                                  time_limit, keep_running, gamma, 0.0, seed, false);
+            const Robot robot{footprint, motion, check_tolerance};
+            try {
+                py::gil_scoped_release release;  // the free cells and the checker's tables
+                return std::make_unique<PosePlanner>(grid, robot, o);
+            } catch (const std::invalid_argument& e) {
+                throw py::value_error(e.what());
+            }
+        }),
+        py::keep_alive<1, 2>(), py::arg("grid"), py::arg("footprint"), py::arg("motion"), py::kw_only(),
+        py::arg("planner"), py::arg("nearest"), py::arg("step"), py::arg("goal_bias"), py::arg("goal_radius"),
+        py::arg("max_iterations").none(true), py::arg("time_limit"), py::arg("keep_running").none(true),
+        py::arg("gamma").none(true), py::arg("seed"), py::arg("check_tolerance"),
+        "The options are the point planner's (Planner) but robot_radius and shortcut; the distance and\n"
+        "the step are the cost of the model's curves (their length without cost factors).")
+        .def("plan", &checked_pose_plan, py::arg("start"), py::arg("goal"),
+             "Plan from start to goal, each (x, y, yaw): yaw in radians, counter-clockwise in the grid's\n"
+             "coordinates. Raises ValueError for a pose that is non-finite, outside the map, or where the\n"
+             "footprint overlaps an occupied cell.")
+        .def_property_readonly("planner", [](const PosePlanner& p) { return p.info().name; }, "The planner's canonical name.")
+        .def_property_readonly("setup_s", &PosePlanner::setup_s, "Seconds the construction took.");
 
     py::class_<AnyAngleOptimum>(m, "AnyAngleOptimum",
                                 "The shortest path of straight segments that segment_is_free accepts, from\n"
