@@ -18,14 +18,18 @@ class PlannerInfo:
     """One planner of the registry.
 
     kind: "single-tree" (a tree from the start, reaching the goal within goal_radius), "two-trees"
-    (a tree from the start and one from the goal, joined exactly) or "exact-search" (no samples, no
-    budget, no tree). anytime: it improves its path while it runs (keep_running's default).
+    (a tree from the start and one from the goal, joined exactly), "exact-search" (no samples, no
+    budget, no tree) or "lattice-search" (no samples: a deterministic search of the robot's motions,
+    under the budgets). point, poses: whether it plans for a point robot, and for a robot with a
+    heading (gridnav.Robot). anytime: it improves its path while it runs (keep_running's default).
     options: the settings it reads (the others are ignored)."""
 
     name: str
     aliases: tuple[str, ...]
     title: str
     kind: str
+    point: bool
+    poses: bool
     anytime: bool
     options: tuple[str, ...]
     summary: str
@@ -36,8 +40,8 @@ class PlannerInfo:
 
     @property
     def samples(self) -> bool:
-        """A sampling planner: it has a tree, a convergence record and iteration/time budgets."""
-        return self.kind != "exact-search"
+        """A sampling planner: it has a tree, a convergence record, a seed and iteration/time budgets."""
+        return self.kind in ("single-tree", "two-trees")
 
     @property
     def two_trees(self) -> bool:
@@ -50,6 +54,9 @@ REGISTRY: MappingProxyType[str, PlannerInfo] = MappingProxyType(
 PLANNERS: tuple[str, ...] = tuple(REGISTRY)
 PLANNER_TITLES: MappingProxyType[str, str] = MappingProxyType({name: p.title for name, p in REGISTRY.items()})
 SAMPLING_PLANNERS: tuple[str, ...] = tuple(name for name, p in REGISTRY.items() if p.samples)
+# The planners for a point robot, and those for a robot with a heading.
+POINT_PLANNERS: tuple[str, ...] = tuple(name for name, p in REGISTRY.items() if p.point)
+POSE_PLANNERS: tuple[str, ...] = tuple(name for name, p in REGISTRY.items() if p.poses)
 PLANNER_ALIASES: MappingProxyType[str, str] = MappingProxyType(
     {alias: name for name, p in REGISTRY.items() for alias in p.aliases})
 PLANNER_DEFAULTS: MappingProxyType[str, Any] = MappingProxyType(dict(_core.planner_defaults()))
