@@ -8,6 +8,7 @@ PYBIND11_MODULE(_core, m) {
     gridnav::bindings::bind_grid(m);
     gridnav::bindings::bind_mapping(m);
     gridnav::bindings::bind_planning(m);
+    gridnav::bindings::bind_footprint(m);
     gridnav::bindings::bind_files(m);
     gridnav::bindings::bind_memory(m);
     gridnav::bindings::bind_versions(m);

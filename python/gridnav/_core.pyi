@@ -6,7 +6,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'Planner', 'PlannerResult', 'ScanInserter', 'SearchTree', 'SensorModel', 'ShortcutReport', 'any_angle_optimum', 'cast_ray', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'log_odds_to_probability', 'memory_limit', 'physical_memory', 'planner_defaults', 'planner_registry', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'require_memory', 'segment_is_free', 'set_memory_limit']
+__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'Footprint', 'FootprintChecker', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'Planner', 'PlannerResult', 'ScanInserter', 'SearchTree', 'SensorModel', 'ShortcutReport', 'any_angle_optimum', 'cast_ray', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'library_versions', 'log_odds_to_probability', 'memory_limit', 'physical_memory', 'planner_defaults', 'planner_registry', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'require_memory', 'segment_is_free', 'set_memory_limit']
 class GridGeometry:
     """
     Size, resolution and placement of a grid. Cell (ix, iy) covers
@@ -613,6 +613,132 @@ class AnyAngleOptimum:
     def segment_checks(self) -> int:
         """
         The exact segment checks A* needed.
+        """
+class Footprint:
+    """
+    A robot's shape in its own frame (x forward, y left, the reference point at the origin): a
+    convex polygon. A circle is its circumscribed regular polygon.
+    """
+    @staticmethod
+    def circle(radius: typing.Any, sides: typing.Any = 32) -> Footprint:
+        """
+        A disc of radius (world units, > 0) about the reference point, as the regular polygon of `sides`
+        (3..1024) sides circumscribed about it: it reaches at most radius * (1 / cos(pi / sides) - 1)
+        beyond the disc (0.48 % of the radius at the default 32). Raises ValueError for a bad value.
+        """
+    @staticmethod
+    def polygon(vertices: typing.Any) -> Footprint:
+        """
+        A convex polygon from its vertices (K, 2) in order, counter-clockwise or clockwise (stored
+        counter-clockwise). Raises ValueError, saying why, for fewer than 3 vertices, a non-finite value,
+        repeated or collinear consecutive vertices, or a polygon that is not convex or not simple.
+        """
+    @staticmethod
+    def rectangle(length: typing.Any, width: typing.Any, rear_overhang: typing.Any = None) -> Footprint:
+        """
+        A rectangle `length` along x and `width` along y (world units, > 0), centred on the x axis, its rear
+        edge `rear_overhang` (0..length) behind the reference point; None: length / 2, the reference point
+        at its centre. Raises ValueError for a bad value.
+        """
+    def __repr__(self) -> str:
+        """
+        Footprint.rectangle(...), ...
+        """
+    @property
+    def circle_margin(self) -> float:
+        """
+        How far a circle's polygon reaches beyond the circle at most; 0 for the other shapes.
+        """
+    @property
+    def circle_radius(self) -> float:
+        """
+        A circle's radius; 0 for the other shapes.
+        """
+    @property
+    def reach(self) -> float:
+        """
+        The largest distance of a point of the footprint (of its polygon) from the reference point.
+        """
+    @property
+    def vertices(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        A new float64 array (K, 2): the vertices, counter-clockwise, in the robot's frame.
+        """
+class FootprintChecker:
+    """
+    The certified collision check of a footprint on an OccupancyGrid: never optimistic. A pose and a
+    straight motion are tested exactly; an arc or a turn in place on pieces that contain its swept area and
+    reach at most sqrt(2) * tolerance beyond the hull of each piece's two end copies (docs/footprint-check.md).
+    Closed sets: touching an occupied cell or the map's border is a collision; outside the map is occupied.
+    The grid is read once, at construction. Any number of threads may use one checker at once.
+    """
+    def __init__(self, grid: OccupancyGrid, footprint: Footprint, tolerance: typing.Any) -> None:
+        """
+        grid: an OccupancyGrid (read now; later changes are not seen). tolerance: how far (world units, > 0)
+        the region tested for a piece of an arc or a turn in place may bulge beyond the hull of the footprint
+        at the piece's ends. Raises ValueError for a bad tolerance or a grid beyond the memory limit.
+        """
+    def curve_check(self, start: typing.Any, kinds: typing.Any, lengths: typing.Any, radii: typing.Any) -> dict:
+        """
+        curve_free and what it cost: {'free': bool, 'polygons': convex polygons tested, 'rows': cell rows
+        looked up}. start: (x, y, yaw), yaw in radians from +x toward +y. kinds: a sequence of K names ('left', 'straight',
+        'right', 'turn-in-place'); lengths (K,): signed distances (angles for 'turn-in-place'); radii (K,): the
+        turning radius of each arc (> 0), unused for the other kinds. The segments follow each other from start.
+        Raises ValueError naming the argument and index for a bad value, TypeError for a kind that is not a string.
+        """
+    def curve_free(self, start: typing.Any, kinds: typing.Any, lengths: typing.Any, radii: typing.Any) -> bool:
+        """
+        True when the footprint driven along the whole curve meets no occupied cell (stops at the
+        first collision); a curve of no segment is its start pose. Releases the GIL.
+        start: (x, y, yaw), yaw in radians from +x toward +y. kinds: a sequence of K names ('left', 'straight',
+        'right', 'turn-in-place'); lengths (K,): signed distances (angles for 'turn-in-place'); radii (K,): the
+        turning radius of each arc (> 0), unused for the other kinds. The segments follow each other from start.
+        Raises ValueError naming the argument and index for a bad value, TypeError for a kind that is not a string.
+        """
+    def pieces(self, kind: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict:
+        """
+        How an arc or a turn in place is checked: {'pieces': n, 'piece_turn': rad, 'growth': world units
+        <= tolerance}; one piece of growth 0 for a straight segment. kind: 'left', 'straight', 'right' or 'turn-in-place'. length: the signed distance the reference point
+        travels (> 0 forward, < 0 in reverse), or for 'turn-in-place' the signed angle turned (rad, + = counter-
+        clockwise). radius: the turning radius of 'left' and 'right' (> 0), unused otherwise.
+        """
+    def pose_free(self, pose: typing.Any) -> bool:
+        """
+        pose: (x, y, yaw), yaw in radians from +x toward +y. Exact: True when the footprint placed there
+        meets no occupied cell (touching counts) and stays inside the map. Raises ValueError for a non-finite pose.
+        """
+    def poses_free(self, poses: typing.Any) -> numpy.typing.NDArray[numpy.bool]:
+        """
+        poses (N, 3) float (x, y, yaw) -> (N,) bool: pose_free of each. Releases the GIL.
+        """
+    def segment_free(self, start: typing.Any, kind: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> bool:
+        """
+        True when the footprint driven along one segment from start, (x, y, yaw), meets no occupied
+        cell. kind: 'left', 'straight', 'right' or 'turn-in-place'. length: the signed distance the reference point
+        travels (> 0 forward, < 0 in reverse), or for 'turn-in-place' the signed angle turned (rad, + = counter-
+        clockwise). radius: the turning radius of 'left' and 'right' (> 0), unused otherwise.
+        """
+    def segment_polygons(self, start: typing.Any, kind: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> list:
+        """
+        The convex polygons segment_free tests, in order: a list of float64 arrays (M, 2), counter-
+        clockwise, world units. kind: 'left', 'straight', 'right' or 'turn-in-place'. length: the signed distance the reference point
+        travels (> 0 forward, < 0 in reverse), or for 'turn-in-place' the signed angle turned (rad, + = counter-
+        clockwise). radius: the turning radius of 'left' and 'right' (> 0), unused otherwise.
+        """
+    @property
+    def footprint(self) -> Footprint:
+        """
+        The Footprint checked.
+        """
+    @property
+    def geometry(self) -> GridGeometry:
+        """
+        The GridGeometry of the grid read.
+        """
+    @property
+    def tolerance(self) -> float:
+        """
+        The tolerance of arcs and turns (world units).
         """
 class MovingAIQuery:
     """
