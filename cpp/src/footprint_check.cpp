@@ -91,8 +91,11 @@ FootprintChecker::FootprintChecker(const OccupancyGrid& grid, Footprint footprin
 }
 
 bool FootprintChecker::polygon_free(const std::vector<Vector2>& polygon, FootprintCheckCost* cost) const {
+    return polygon_free(polygon.data(), polygon.size(), cost);
+}
+
+bool FootprintChecker::polygon_free(const Vector2* polygon, std::size_t n, FootprintCheckCost* cost) const {
     if (cost) ++cost->polygons;
-    const std::size_t n = polygon.size();
     if (n < 3) return false;
     // Grid coordinates (cells from the origin), and a slack toward collision that covers the
     // rounding of the placed vertices and of this conversion: 1e-9 cell, plus 1e-12 of the largest
@@ -154,10 +157,13 @@ bool FootprintChecker::polygon_free(const std::vector<Vector2>& polygon, Footpri
 
 bool FootprintChecker::pose_free(const Pose2& pose, FootprintCheckCost* cost) const {
     if (!finite_pose(pose)) return false;
-    std::vector<Vector2> placed;
-    placed.reserve(footprint_.vertices().size());
-    place_footprint(footprint_, pose, placed);
-    return polygon_free(placed, cost);
+    const std::vector<Vector2>& body = footprint_.vertices();
+    ScratchArray<Vector2, 64> placed(body.size());
+    const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+    for (std::size_t i = 0; i < body.size(); ++i) {  // as place_footprint, without a heap allocation
+        placed[i] = Vector2(pose.x + c * body[i].x() - s * body[i].y(), pose.y + s * body[i].x() + c * body[i].y());
+    }
+    return polygon_free(placed.data(), body.size(), cost);
 }
 
 void FootprintChecker::poses_free(const double* poses, std::size_t count, bool* free_out, FootprintCheckCost* cost) const {

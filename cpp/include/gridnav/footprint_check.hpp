@@ -80,6 +80,7 @@ public:
     bool polygon_free(const std::vector<Vector2>& polygon, FootprintCheckCost* cost = nullptr) const;
 
 private:
+    bool polygon_free(const Vector2* polygon, std::size_t n, FootprintCheckCost* cost) const;
     // Calls visit(polygon) for each polygon segment_free tests, in order, until visit returns false;
     // returns false when it did.
     template <class Visit>
