@@ -69,7 +69,7 @@ std::vector<double> goal_distance_field(const OccupancyGrid& grid, const Pose2& 
 class HybridAStarSearch {
 public:
     HybridAStarSearch(const PoseProblem& p, PlannerResult& r)
-        : p_(p), r_(r), model_(p.space.model()), grid_(p.validity.checker().grid()),
+        : p_(p), r_(r), model_(p.space.model()), grid_(p.space.grid()),
           geometry_(grid_.geometry()), field_(goal_distance_field(grid_, p.goal.state)) {
         make_primitives();
     }

@@ -53,6 +53,8 @@ public:
     Se2Space(const FreeCellSampler& free_cells, const MotionModel& model) : free_cells_(&free_cells), model_(&model) {}
 
     const MotionModel& model() const { return *model_; }
+    // The grid whose free cells the positions are drawn from.
+    const OccupancyGrid& grid() const { return free_cells_->grid(); }
 
     // The cost of the model's cheapest curve from a to b.
     double distance(const State& a, const State& b) const;
