@@ -7,6 +7,7 @@ namespace gridnav::bindings {
 void bind_grid(pybind11::module_& m);
 void bind_mapping(pybind11::module_& m);
 void bind_planning(pybind11::module_& m);
+void bind_motion_models(pybind11::module_& m);
 void bind_files(pybind11::module_& m);
 void bind_memory(pybind11::module_& m);
 void bind_versions(pybind11::module_& m);

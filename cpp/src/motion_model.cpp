@@ -26,7 +26,8 @@ void require(bool ok, const MotionModel& model, const char* field, const char* r
 // A field the kind does not read must keep its default, so that setting it is never ignored in silence.
 void unread(double value, double default_value, const MotionModel& model, const char* field) {
     if (!(value == default_value)) {
-        bad_field(model, field, "is not read (leave it at " + format_number(default_value) + ")", value);
+        throw std::invalid_argument(std::string("MotionModel: ") + field + " is not read by " + motion_kind_name(model.kind) +
+                                    " (leave it at " + format_number(default_value) + "), got " + format_number(value));
     }
 }
 
