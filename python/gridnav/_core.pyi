@@ -1,12 +1,12 @@
 """
-gridnav's C++ core: log-odds grids, exact ray casting, scan insertion, planning and map files.
+gridnav's C++ core: log-odds grids, exact ray casting, scan insertion, planning, motion models and map files.
 """
 from __future__ import annotations
 import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'Planner', 'PlannerResult', 'ScanInserter', 'SearchTree', 'SensorModel', 'ShortcutReport', 'any_angle_optimum', 'cast_ray', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'log_odds_to_probability', 'memory_limit', 'physical_memory', 'planner_defaults', 'planner_registry', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'require_memory', 'segment_is_free', 'set_memory_limit']
+__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'Curve', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MotionModel', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'Planner', 'PlannerResult', 'ScanInserter', 'SearchTree', 'SensorModel', 'ShortcutReport', 'any_angle_optimum', 'candidate_curves', 'cast_ray', 'curve_costs', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'library_versions', 'log_odds_to_probability', 'memory_limit', 'physical_memory', 'planner_defaults', 'planner_registry', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'require_memory', 'segment_is_free', 'set_memory_limit', 'shortest_curve']
 class GridGeometry:
     """
     Size, resolution and placement of a grid. Cell (ix, iy) covers
@@ -614,6 +614,114 @@ class AnyAngleOptimum:
         """
         The exact segment checks A* needed.
         """
+class MotionModel:
+    """
+    How a robot moves between two poses (x, y, yaw; yaw in radians, counter-clockwise in the
+    grid's coordinates) and what that costs. kind: 'dubins' (forward only, arcs of at least
+    turning_radius), 'reeds-shepp' (forward and reverse) or 'point-turn' (a differential drive:
+    turn in place, straight, turn in place). turning_radius (world units, finite, > 0): required
+    for 'dubins' and 'reeds-shepp', refused for 'point-turn'. reverse_cost (>= 1, per unit length
+    driven in reverse) and gear_change_cost (>= 0, world units per change of direction): only
+    'reeds-shepp'. rotation_cost (>= 0, world units per radian turned in place): only 'point-turn'.
+    A factor another kind does not read must keep its default. Raises ValueError naming the
+    argument, TypeError for a value that is not a number.
+    """
+    def __init__(self, kind: str, turning_radius: typing.Any = None, reverse_cost: typing.Any = 1.0, gear_change_cost: typing.Any = 0.0, rotation_cost: typing.Any = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def gear_change_cost(self) -> float:
+        """
+        Cost of each change between forward and reverse (world units).
+        """
+    @property
+    def kind(self) -> str:
+        """
+        'dubins', 'reeds-shepp' or 'point-turn'.
+        """
+    @property
+    def reverse_cost(self) -> float:
+        """
+        Cost per unit length driven in reverse (1 unless 'reeds-shepp' sets it).
+        """
+    @property
+    def rotation_cost(self) -> float:
+        """
+        Cost per radian turned in place (world units / rad).
+        """
+    @property
+    def symmetric(self) -> bool:
+        """
+        Whether the cost from a to b always equals the cost from b to a: never for 'dubins', for
+        'reeds-shepp' when reverse_cost is 1, for 'point-turn' when rotation_cost is 0.
+        """
+    @property
+    def turning_radius(self) -> typing.Any:
+        """
+        The turning radius (world units); None for 'point-turn'.
+        """
+class Curve:
+    """
+    A path of the plane as segments from a start pose, exact: every pose is rebuilt in closed form.
+    Curve(start, segments): start (x, y, yaw); segments an iterable of (kind, length, radius), as the
+    `segments` property gives them. `segments` is a numpy structured array of shape (K,) with the
+    fields kind (str: 'left', 'straight', 'right' or 'turn-in-place'), length (float64) and radius (float64): length is the signed distance driven (< 0 in
+    reverse) or, for 'turn-in-place', the signed angle turned (rad, > 0 counter-clockwise); radius
+    is the arc's radius, 0 for the other kinds. 'left' turns counter-clockwise (yaw grows).
+    """
+    def __init__(self, start: typing.Any, segments: typing.Any) -> None:
+        ...
+    def __len__(self) -> int:
+        """
+        The number of segments.
+        """
+    def __repr__(self) -> str:
+        ...
+    def cost(self, model: MotionModel) -> float:
+        """
+        The cost under `model`: forward length + reverse length x reverse_cost + gear changes x
+        gear_change_cost + radians turned in place x rotation_cost. ValueError when the model cannot drive
+        a segment of the curve (reverse or a turn in place for 'dubins', ...).
+        """
+    def sample(self, spacing: typing.Any) -> tuple:
+        """
+        Poses along the curve at most `spacing` apart (world units of travel, radians along a turn in
+        place), the start, the end and every segment's end included: (poses (N, 3) float64 of x, y, yaw
+        with yaw continuous, directions (N,) int8: +1 forward, -1 reverse, 0 turning in place, the
+        direction of the segment a pose lies on or ends; the start's is the first segment's). ValueError
+        for spacing not > 0 or more than 10^7 poses.
+        """
+    def truncated(self, model: MotionModel, cost: typing.Any) -> Curve:
+        """
+        The prefix of cost `cost` (>= 0) under `model`: the whole curve when cost >= its cost; a prefix
+        never ends inside a gear change (it stops at the cusp, below the cost asked).
+        """
+    @property
+    def direction_changes(self) -> int:
+        """
+        The number of switches between forward and reverse (turns in place do not count).
+        """
+    @property
+    def end(self) -> tuple:
+        """
+        The end pose (x, y, yaw); yaw is the start's plus the heading changes, not wrapped.
+        """
+    @property
+    def length(self) -> float:
+        """
+        The distance the reference point drives (world units; turns in place add nothing).
+        """
+    @property
+    def segments(self) -> numpy.ndarray:
+        """
+        A fresh structured array (K,): kind (str: 'left', 'straight', 'right' or 'turn-in-place'), length (float64) and radius (float64).
+        """
+    @property
+    def start(self) -> tuple:
+        """
+        The start pose (x, y, yaw).
+        """
 class MovingAIQuery:
     """
     One query (line) of a MovingAI .scen file.
@@ -665,12 +773,22 @@ def any_angle_optimum(grid: OccupancyGrid, start: typing.Any, goal: typing.Any) 
     the free cell that sees it. The optimum that RRT* converges to. Raises ValueError for a start
     or goal that is non-finite, outside the grid or on an occupied cell.
     """
+def candidate_curves(model: MotionModel, start: typing.Any, goal: typing.Any) -> list[Curve]:
+    """
+    Every admissible word's curve from `start` to `goal`, cheapest first (at most 6 for 'dubins', 48 for
+    'reeds-shepp', 1 for 'point-turn'; the same curve may come from two words).
+    """
 def cast_ray(geometry: GridGeometry, origin: typing.Any, direction: typing.Any, max_range: typing.SupportsFloat | typing.SupportsIndex, stop_at: OccupancyGrid = None) -> tuple[numpy.typing.NDArray[numpy.int64], numpy.typing.NDArray[numpy.float64], bool]:
     """
     Exact traversal: (cells (N, 2) int64 as (ix, iy), entry distances (N,), hit) for every cell
     entered at a distance <= max_range; with stop_at (an OccupancyGrid of the same geometry) it
     ends at the first occupied cell and hit tells whether it did. Exact corner crossings step in
     y first.
+    """
+def curve_costs(model: MotionModel, starts: typing.Any, goals: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    The cost of the shortest curve from each start to its goal: starts and goals (N, 3) arrays of finite
+    (x, y, yaw); returns (N,) float64. Releases the GIL.
     """
 def default_rrt_star_gamma(free_area: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
@@ -788,6 +906,12 @@ def set_memory_limit(limit: typing.Any) -> None:
     Set the memory limit for this process: a number of bytes (int), a text with a decimal unit
     ('512MB', '8GB', '1.5e9'), or None for the default (GRIDNAV_MEMORY_LIMIT, else half of the
     physical memory). Raises TypeError or ValueError for anything else.
+    """
+def shortest_curve(model: MotionModel, start: typing.Any, goal: typing.Any) -> Curve:
+    """
+    The minimum-cost curve of `model` from `start` to `goal` (each (x, y, yaw), finite). Exact for
+    'dubins', for 'reeds-shepp' at unit costs (with other factors, the cheapest Reeds-Shepp word) and for
+    'point-turn'; coincident poses give the empty curve.
     """
 INSERT_MODES: tuple = ('per-scan', 'per-beam')
 NEAREST_NEIGHBORS: tuple = ('gnat', 'sqrt-approx', 'linear')
