@@ -70,15 +70,16 @@ SANITIZE_CXX     ?= g++
 SANITIZE_DEFINES := GRIDNAV_SANITIZE=ON CMAKE_CXX_COMPILER=$(SANITIZE_CXX)
 SANITIZE_OPT     := -O1 -g1
 SANITIZE_SITE    := build/asan-py/site
-# The Python tests of the C++ underneath: mapping and ray casting, the planners, and the readers whose
-# data goes through the core. Python itself is not instrumented, so the compiler's libasan must be
-# loaded first (LD_PRELOAD), and libstdc++ with it, or ASan cannot intercept C++ throws (python does
-# not link libstdc++). detect_leaks=0: CPython keeps its interned objects and arenas until exit by
-# design, and LeakSanitizer would report those, not gridnav's; the C++ tests run with leak checks.
+# The Python tests of the C++ underneath: mapping and ray casting, the planners, the motion models'
+# curves, and the readers whose data goes through the core. Python itself is not instrumented, so the
+# compiler's libasan must be loaded first (LD_PRELOAD), and libstdc++ with it, or ASan cannot intercept
+# C++ throws (python does not link libstdc++). detect_leaks=0: CPython keeps its interned objects and
+# arenas until exit by design, and LeakSanitizer would report those, not gridnav's; the C++ tests run
+# with leak checks.
 SANITIZE_PYTESTS := tests/test_api.py tests/test_scan_inserter.py tests/test_canonical_mapping.py \
                     tests/test_planners.py tests/test_core_planning_api.py tests/test_planning.py \
                     tests/test_carmen_reader.py tests/test_carmen_mapping.py tests/test_ros_bag.py \
-                    tests/test_ros_map.py tests/test_saved_map.py tests/test_concurrency.py
+                    tests/test_ros_map.py tests/test_saved_map.py tests/test_concurrency.py tests/test_motion_models.py
 SANITIZE_UBSAN   := print_stacktrace=1:halt_on_error=1
 SANITIZE_PYENV    = PYTHONPATH=$(SANITIZE_SITE) ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=$(SANITIZE_UBSAN) \
   LD_PRELOAD="$$($(SANITIZE_CXX) -print-file-name=libasan.so) $$($(SANITIZE_CXX) -print-file-name=libstdc++.so)"
