@@ -226,8 +226,8 @@ void bind_motion_models(py::module_& m) {
             return candidate_curves(model, pose3(start, "candidate_curves", "start"), pose3(goal, "candidate_curves", "goal"));
         },
         py::arg("model"), py::arg("start"), py::arg("goal"),
-        "Every admissible word's curve from `start` to `goal`, cheapest first (at most 6 for 'dubins', 48 for\n"
-        "'reeds-shepp', 1 for 'point-turn'; the same curve may come from two words).");
+        "Every admissible word's curve from `start` to `goal`, cheapest first (at most 6 for 'dubins', 44 for\n"
+        "'reeds-shepp', which cover its 48 words, 1 for 'point-turn'; the same curve may come from two words).");
     m.def(
         "curve_costs",
         [](const MotionModel& model, py::handle starts, py::handle goals) {

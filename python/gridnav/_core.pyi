@@ -775,8 +775,8 @@ def any_angle_optimum(grid: OccupancyGrid, start: typing.Any, goal: typing.Any) 
     """
 def candidate_curves(model: MotionModel, start: typing.Any, goal: typing.Any) -> list[Curve]:
     """
-    Every admissible word's curve from `start` to `goal`, cheapest first (at most 6 for 'dubins', 48 for
-    'reeds-shepp', 1 for 'point-turn'; the same curve may come from two words).
+    Every admissible word's curve from `start` to `goal`, cheapest first (at most 6 for 'dubins', 44 for
+    'reeds-shepp', which cover its 48 words, 1 for 'point-turn'; the same curve may come from two words).
     """
 def cast_ray(geometry: GridGeometry, origin: typing.Any, direction: typing.Any, max_range: typing.SupportsFloat | typing.SupportsIndex, stop_at: OccupancyGrid = None) -> tuple[numpy.typing.NDArray[numpy.int64], numpy.typing.NDArray[numpy.float64], bool]:
     """

@@ -199,13 +199,13 @@ TEST_CASE("Reeds-Shepp curves: every word ends at the goal, the optimum is OMPL'
     CHECK(total.ties < total.pairs);  // most optima are unique
 }
 
-TEST_CASE("Reeds-Shepp words: up to 48 candidates, several families win, the optimum never beats OMPL's") {
+TEST_CASE("Reeds-Shepp words: up to 44 candidates (48 words); optima of 3, 4 and 5 segments and with cusps all occur") {
     // Which shapes win: a family that never wins would not be tested by the comparison above.
     int by_segments[6] = {0, 0, 0, 0, 0, 0};
     int with_cusp = 0;
     for (const PosePair& p : random_pairs(48, 2000, 1.0)) {
         const std::vector<Curve> candidates = candidate_curves(reeds_shepp(1.0), p.from, p.to);
-        REQUIRE(candidates.size() <= 48);
+        REQUIRE(candidates.size() <= 44);
         const Curve& best = candidates.front();
         REQUIRE(best.segments.size() <= 5);
         ++by_segments[best.segments.size()];

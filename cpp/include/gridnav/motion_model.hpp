@@ -24,8 +24,9 @@
 // and they miss by at most 1e-12 turning radii, they are taken as touching (the curve then misses the
 // goal by as much) rather than paying the detour of order 1e-6 that the exact optimum would. Coincident poses (within 1e-12 of that
 // scale in position and 1e-12 rad in heading) give the empty curve, of cost 0. Segments shorter than
-// 1e-12 of the turning radius (for PointTurn, of the scale) are dropped, and neighbouring segments of
-// the same kind and direction merged, so no curve carries a zero-length segment or a cusp of none.
+// 1e-12 of the turning radius (for PointTurn: straights under 1e-12 of the scale, turns under 1e-12
+// rad) are dropped, and neighbouring segments of the same kind and direction merged, so no curve
+// carries a zero-length segment or a cusp of none.
 #include <string>
 #include <vector>
 
@@ -57,8 +58,9 @@ void validate(const MotionModel& model);
 Curve shortest_curve(const MotionModel& model, const Pose2& from, const Pose2& to);
 
 // Every admissible word's curve from `from` to `to`, cheapest first (ties in the fixed order of the
-// words): Dubins at most 6 (one per word), Reeds-Shepp at most 48 (one per word and symmetry; the same
-// curve can come from two words), PointTurn 1; the empty curve alone for coincident poses. For tests
+// words): Dubins at most 6 (one per word), Reeds-Shepp at most 44 (one per base formula and symmetry:
+// C|C|C and C|CC share a formula, so 44 evaluations cover the 48 words; the same curve can come from
+// two of them), PointTurn 1; the empty curve alone for coincident poses. For tests
 // and for a planner that wants an alternative to the optimum.
 std::vector<Curve> candidate_curves(const MotionModel& model, const Pose2& from, const Pose2& to);
 
