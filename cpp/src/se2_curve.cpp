@@ -1,12 +1,29 @@
 #include "gridnav/se2_curve.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "gridnav/grid_geometry.hpp"
 
 namespace gridnav {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+// sample_curve refuses a spacing that would need more poses than this (32 bytes each).
+constexpr double kMaxSamples = 1e7;
+
+int direction_of(const CurveSegment& s) {
+    if (s.kind == SegmentKind::TurnInPlace) return 0;
+    return s.length < 0.0 ? -1 : 1;
 }
+
+// The number of equal pieces a segment is cut into so that none is longer than `spacing`.
+double pieces_of(const CurveSegment& s, double spacing) {
+    return std::max(1.0, std::ceil(std::abs(s.length) / spacing));
+}
+}  // namespace
 
 const char* segment_kind_name(SegmentKind kind) {
     switch (kind) {
@@ -78,6 +95,31 @@ double Curve::length() const {
     double total = 0.0;
     for (const CurveSegment& seg : segments) total += travelled(seg);
     return total;
+}
+
+std::vector<CurvePoint> sample_curve(const Curve& curve, double spacing) {
+    if (!(spacing > 0.0)) throw std::invalid_argument("sample_curve: spacing must be > 0, got " + format_number(spacing));
+    double count = 1.0;
+    for (const CurveSegment& s : curve.segments) count += pieces_of(s, spacing);
+    if (!(count <= kMaxSamples)) {
+        throw std::invalid_argument("sample_curve: spacing " + format_number(spacing) + " would give " + format_number(count) +
+                                    " poses along a curve of length " + format_number(curve.length()) + ", more than " +
+                                    format_number(kMaxSamples));
+    }
+    std::vector<CurvePoint> points;
+    points.reserve(static_cast<std::size_t>(count));
+    points.push_back({curve.start, curve.segments.empty() ? 0 : direction_of(curve.segments.front())});
+    Pose2 at = curve.start;
+    for (const CurveSegment& s : curve.segments) {
+        const int n = static_cast<int>(pieces_of(s, spacing));
+        const int direction = direction_of(s);
+        // Every pose from the segment's start in one closed form, so that no error accumulates; the
+        // last is the segment's end exactly as segment_ends() computes it.
+        for (int k = 1; k < n; ++k) points.push_back({advance(at, s, s.length * (static_cast<double>(k) / n)), direction});
+        at = advance(at, s, s.length);
+        points.push_back({at, direction});
+    }
+    return points;
 }
 
 double wrap_angle(double yaw) {

@@ -68,7 +68,11 @@ struct CurvePoint {
 
 // Poses along the curve, the first its start and the last its end, at most `spacing` of travelled
 // length apart (and, along a turn in place, at most `spacing` radians apart), every segment's end
-// included. `spacing` > 0.
+// included; each segment is cut into equal pieces. A pose carries the direction of the segment it
+// lies on or ends (so a cusp carries the direction that arrives there); the start that of the first
+// segment, 0 for an empty curve. Yaws are continuous along the curve (the start's plus the heading
+// changes so far), not wrapped. std::invalid_argument when `spacing` is not > 0 or would need more
+// than 10^7 poses.
 std::vector<CurvePoint> sample_curve(const Curve& curve, double spacing);
 
 // Whether two poses are the same up to `tolerance` in position and heading (the heading compared
