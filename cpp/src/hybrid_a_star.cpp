@@ -148,14 +148,20 @@ private:
         return geometry_.linear_index(c) * kHybridHeadingBins + h;
     }
 
-    double heuristic(const Pose2& p) const {
+    // A lower bound of the length of any path of the reference point from p to the goal through free
+    // cells (+inf where none reaches): the field is measured between cell centres, and the pose and
+    // the goal lie anywhere in theirs.
+    double planar_lower_bound(const Pose2& p) const {
         const Cell c = geometry_.world_to_cell(p.x, p.y);
         const double planar = field_[static_cast<std::size_t>(geometry_.linear_index(c))];
         if (!std::isfinite(planar)) return kInf;
-        // The field is measured between cell centres; the pose and the goal lie anywhere in theirs.
-        const double lower_planar = std::max(0.0, planar - std::sqrt(2.0) * geometry_.resolution()) / kOctileOverEuclid;
-        const double unobstructed = p_.space.distance(p, p_.goal.state);
-        return std::max(lower_planar, unobstructed);
+        return std::max(0.0, planar - std::sqrt(2.0) * geometry_.resolution()) / kOctileOverEuclid;
+    }
+
+    double heuristic(const Pose2& p) const {
+        const double planar = planar_lower_bound(p);
+        if (!std::isfinite(planar)) return kInf;
+        return std::max(planar, p_.space.distance(p, p_.goal.state));
     }
 
     void add(const Node& node) {
@@ -182,6 +188,8 @@ private:
 
     // Dolgov's analytic expansion: the exact curve to the goal, tried from every node near the goal
     // and from every n-th node farther away, n growing with the distance (in primitives) to the goal.
+    // A curve shorter than the obstacle-aware distance of its ends in the plane must cross an obstacle:
+    // it is refused without a check.
     bool try_analytic(std::size_t i, long long expansions) {
         const Node& node = nodes_[i];
         const double h = p_.space.distance(node.pose, p_.goal.state);
@@ -189,6 +197,7 @@ private:
         const long long every = std::max(1LL, static_cast<long long>(h / (10.0 * primitive)));
         if (expansions % every != 0) return false;
         const Curve tail = p_.space.curve(node.pose, p_.goal.state);
+        if (tail.length() < planar_lower_bound(node.pose)) return false;
         if (!p_.validity.checker().curve_free(tail)) return false;
         solve(i, tail, expansions);
         return true;

@@ -39,6 +39,7 @@ public:
     double setup_s() const { return setup_s_; }
     const FootprintChecker& checker() const { return checker_; }
     const Se2Space& space() const { return space_; }
+    const OccupancyGrid& grid() const { return *grid_; }
 
     // Plans from `start` to `goal`. Never throws for a bad start or goal (status InvalidStart /
     // InvalidGoal with a message: outside the map, or the footprint on an occupied cell there).

@@ -30,9 +30,12 @@ def core_footprint(robot: Robot) -> _core.Footprint:
 
 def core_motion(robot: Robot) -> _core.MotionModel:
     """The robot's motion model as the core's MotionModel."""
-    return _core.MotionModel(robot.motion, turning_radius=robot.turning_radius or 1.0,
-                             reverse_cost=robot.reverse_cost, gear_change_cost=robot.gear_change_cost,
-                             rotation_cost=robot.rotation_cost)
+    if robot.motion == "point-turn":
+        return _core.MotionModel("point-turn", rotation_cost=robot.rotation_cost)
+    if robot.motion == "dubins":
+        return _core.MotionModel("dubins", turning_radius=robot.turning_radius)
+    return _core.MotionModel("reeds-shepp", turning_radius=robot.turning_radius, reverse_cost=robot.reverse_cost,
+                             gear_change_cost=robot.gear_change_cost)
 
 
 def check_tolerance(robot: Robot, grid: _core.OccupancyGrid) -> float:
