@@ -101,11 +101,8 @@ inline Vector2 point2(py::handle obj, const char* fn, const char* arg) {
 inline Pose2 pose3(py::handle obj, const char* fn, const char* arg) {
     CArray<double> a = numeric_array<double>(obj, fn, arg);
     check_shape(a, {3}, fn, arg);
-    const Pose2 p{a.data()[0], a.data()[1], a.data()[2]};
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) {
-        throw py::value_error(where(fn, arg) + " must be a pose (x, y, yaw) of finite numbers");
-    }
-    return p;
+    check_finite(a, fn, arg);
+    return {a.data()[0], a.data()[1], a.data()[2]};
 }
 
 // A Python integer (anything with __index__: int, numpy integers; not bool or float) in [lo, hi],

@@ -21,13 +21,6 @@ namespace {
 // The fields of Curve.segments, in the docstrings (a literal, so that it joins them at compile time).
 #define GRIDNAV_SEGMENT_FIELDS "kind (str: 'left', 'straight', 'right' or 'turn-in-place'), length (float64) and radius (float64)"
 
-Pose2 pose3(py::handle obj, const char* fn, const char* arg) {
-    CArray<double> a = numeric_array<double>(obj, fn, arg);
-    check_shape(a, {3}, fn, arg);
-    check_finite(a, fn, arg);
-    return {a.data()[0], a.data()[1], a.data()[2]};
-}
-
 py::tuple pose_tuple(const Pose2& p) { return py::make_tuple(p.x, p.y, p.yaw); }
 
 MotionModel make_model(const std::string& kind, py::handle turning_radius, py::handle reverse_cost,

@@ -430,7 +430,12 @@ void bind_planning(py::module_& m) {
              "coordinates. Raises ValueError for a pose that is non-finite, outside the map, or where the\n"
              "footprint overlaps an occupied cell.")
         .def_property_readonly("planner", [](const PosePlanner& p) { return p.info().name; }, "The planner's canonical name.")
-        .def_property_readonly("setup_s", &PosePlanner::setup_s, "Seconds the construction took.");
+        .def_property_readonly("setup_s", &PosePlanner::setup_s, "Seconds the construction took.")
+        .def_property_readonly("keep_running", [](const PosePlanner& p) { return p.options().keep_running; },
+                               "Whether sampling goes on after the first solution (None resolved to the planner's choice).")
+        .def_property_readonly("seed", [](const PosePlanner& p) { return p.options().seed; }, "The generator's seed.")
+        .def_property_readonly("check_tolerance", [](const PosePlanner& p) { return p.robot().check_tolerance; },
+                               "The footprint check's bound along arcs (world units).");
 
     py::class_<AnyAngleOptimum>(m, "AnyAngleOptimum",
                                 "The shortest path of straight segments that segment_is_free accepts, from\n"
@@ -490,7 +495,7 @@ void bind_planning(py::module_& m) {
           "float64 (height, width): Euclidean distance (world units) from each cell's centre to the centre\n"
           "of the nearest occupied cell; 0 on occupied cells, inf when none is occupied. Exact.");
 
-    m.def("default_rrt_star_gamma", &default_rrt_star_gamma, py::arg("free_area"),
+    m.def("default_rrt_star_gamma", static_cast<double (*)(double)>(&default_rrt_star_gamma), py::arg("free_area"),
           "1.1 * sqrt(6 free_area / pi): Karaman & Frazzoli's RRT* radius bound for the plane, with margin.");
 }
 

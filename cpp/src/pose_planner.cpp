@@ -39,7 +39,8 @@ std::string pose_problem(const OccupancyGrid& grid, const FootprintChecker& chec
 
 }  // namespace
 
-PosePlanner::PosePlanner(const OccupancyGrid& grid, const Robot& robot, const PlannerOptions& options)
+PosePlanner::PosePlanner(const OccupancyGrid& grid, const Robot& robot, const PlannerOptions& options,
+                         Clock::time_point started)
     : grid_(&checked(grid, robot, options)),
       robot_(robot),
       options_(options),
@@ -47,8 +48,7 @@ PosePlanner::PosePlanner(const OccupancyGrid& grid, const Robot& robot, const Pl
       space_(free_cells_, robot_.motion),
       checker_(grid, robot_.footprint, robot_.check_tolerance),
       validity_(space_, checker_) {
-    // The construction is timed from its first member: the free cells and the checker's tables.
-    setup_s_ = 0.0;
+    setup_s_ = std::chrono::duration<double>(Clock::now() - started).count();
 }
 
 PlannerResult PosePlanner::plan(const Pose2& start, const Pose2& goal) const {

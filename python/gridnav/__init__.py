@@ -9,6 +9,9 @@ imports only the layers below it (docs/layout.md; tests/test_import_layers.py ch
 
 from gridnav._core import (
     BeamFan,
+    Curve,
+    Footprint,
+    FootprintChecker,
     GridGeometry,
     InsertStats,
     LogOddsGrid,
@@ -34,13 +37,16 @@ from gridnav._core import (
     read_movingai_scenario,
     segment_is_free,
     set_memory_limit,
+    shortest_curve,
 )
+from gridnav._core import MotionModel
 from gridnav.config import (
     CarmenMappingConfig,
     ConfigError,
     PlannerSettings,
     PlanningConfig,
     Pose,
+    Robot,
     Scenario,
     load_scenario,
     parse_scenario,
@@ -56,6 +62,7 @@ from gridnav.pipelines.map_planning import plan_on_map
 from gridnav.pipelines.mapping import MappingRun, map_scans, run_mapping
 from gridnav.pipelines.planning import (Planner, PlanningRun, PointlessSettingWarning, RrtPlanner, plan, planning_grid,
                                        run_planning, shortest_path)
+from gridnav.pipelines.pose_planning import PosePlanner
 from gridnav.pipelines.unknown_length import unknown_length
 from gridnav.sources.carmen_scans import carmen_scans
 from gridnav.sources.scans import ScanBatch, compass_to_angle, simulated_scans
@@ -72,7 +79,14 @@ __all__ = [
     "ConfigError",
     "GridGeometry",
     "InsertStats",
+    "Curve",
+    "Footprint",
+    "FootprintChecker",
+    "MotionModel",
+    "shortest_curve",
     "LoadedMap",
+    "PosePlanner",
+    "Robot",
     "LogOddsGrid",
     "MappingRun",
     "MovingAIQuery",

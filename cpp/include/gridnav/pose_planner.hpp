@@ -28,7 +28,8 @@ public:
     // resolved), which must outlive the planner and not change while it is in use. Throws
     // std::invalid_argument for bad options, a bad robot, or a planner that does not plan poses
     // (the any-angle search is for a point).
-    PosePlanner(const OccupancyGrid& grid, const Robot& robot, const PlannerOptions& options);
+    PosePlanner(const OccupancyGrid& grid, const Robot& robot, const PlannerOptions& options)
+        : PosePlanner(grid, robot, options, std::chrono::steady_clock::now()) {}
     PosePlanner(OccupancyGrid&& grid, const Robot& robot, const PlannerOptions& options) = delete;
     PosePlanner(const PosePlanner&) = delete;
     PosePlanner& operator=(const PosePlanner&) = delete;
@@ -46,6 +47,10 @@ public:
     PlannerResult plan(const Pose2& start, const Pose2& goal) const;
 
 private:
+    // `started`: when construction began, for setup_s.
+    PosePlanner(const OccupancyGrid& grid, const Robot& robot, const PlannerOptions& options,
+                std::chrono::steady_clock::time_point started);
+
     const OccupancyGrid* grid_;
     Robot robot_;
     PlannerOptions options_;

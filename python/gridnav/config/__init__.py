@@ -13,7 +13,8 @@ from gridnav.config.choices import (
 )
 from gridnav.config.errors import ConfigError
 from gridnav.config.planner_settings import PlannerSettings, planner_settings
-from gridnav.config.planners import SAMPLING_PLANNERS, PlannerInfo, planner_info
+from gridnav.config.planners import POINT_PLANNERS, POSE_PLANNERS, SAMPLING_PLANNERS, PlannerInfo, planner_info
+from gridnav.config.robot import MOTIONS, Robot
 from gridnav.config.scenario import (
     MappingConfig,
     PlanningConfig,
@@ -35,6 +36,10 @@ __all__ = [
     "PLANNERS",
     "PLANNER_TITLES",
     "PLAN_ON",
+    "POINT_PLANNERS",
+    "POSE_PLANNERS",
+    "MOTIONS",
+    "Robot",
     "PlannerInfo",
     "PlannerSettings",
     "PlanningConfig",

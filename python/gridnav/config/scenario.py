@@ -14,6 +14,7 @@ from pydantic import Field, PrivateAttr, model_validator
 
 from gridnav.config.choices import InsertModeName, PlanOn, UnknownPolicy
 from gridnav.config.planner_settings import PlannerSettings, StrictModel
+from gridnav.config.robot import Robot
 
 # TOML has lists, not tuples: a fixed-length list of strict numbers.
 Point = Annotated[tuple[float, float], Field(strict=False, description="[x, y]")]
@@ -119,8 +120,9 @@ class PlanningConfig(PlannerSettings):
     ("world") or the mapped grid ("map"), where a cell is occupied when its probability exceeds
     ``occupied_above`` and a cell never observed counts as ``unknown``."""
 
-    start: Point = Field(description="start point [x, y], world units")
-    goal: Point = Field(description="goal point [x, y], world units")
+    start: Point | PoseValues = Field(description="start [x, y], or with a [robot] the pose [x, y, heading]; world units, "
+                                                  "headings in compass degrees")
+    goal: Point | PoseValues = Field(description="goal [x, y], or with a [robot] the pose [x, y, heading]")
     on: PlanOn = Field("world", description="plan on the ground truth or on the mapped grid")
     occupied_above: float = Field(0.5, gt=0, lt=1, description="on the map: occupied when p exceeds this")
     unknown: UnknownPolicy = Field("free", description="on the map: what cells never observed count as")
@@ -137,7 +139,22 @@ class Scenario(StrictModel):
     sensor_model: SensorModelConfig
     mapping: MappingConfig
     planning: PlanningConfig | None = None
+    robot: Robot | None = None
     _source: str = PrivateAttr("<memory>")
+
+    @model_validator(mode="after")
+    def _poses_for_a_robot(self) -> "Scenario":
+        if self.planning is None:
+            return self
+        for name in ("start", "goal"):
+            value = getattr(self.planning, name)
+            if self.robot is not None and len(value) != 3:
+                raise ValueError(f"planning.{name} {list(value)} has no heading: with a [robot] table the query is "
+                                 f"two poses [x, y, heading] (heading in compass degrees)")
+            if self.robot is None and len(value) == 3:
+                raise ValueError(f"planning.{name} {list(value)} has a heading, but the scenario has no [robot] "
+                                 f"table: a point robot plans between points [x, y]")
+        return self
 
     @property
     def source(self) -> str:

@@ -112,7 +112,32 @@ def plan_summary(run: PlanningRun) -> dict[str, Any]:
         summary["frame"] = run.frame
     if isinstance(run, MapPlanningRun) and run.pose.turned:
         summary["origin_yaw"] = run.pose.yaw
+    if run.robot is not None:
+        summary |= pose_summary(run)
     return summary
+
+
+def pose_summary(run: PlanningRun) -> dict[str, Any]:
+    """What a plan for a robot with a heading adds to plan.json: the robot as given; ``segments``, the
+    path exactly (from ``start``: kind, signed length (< 0 in reverse; radians for a turn in place),
+    turning radius), so that anyone can rebuild it; ``poses``, its poses sampled every ``pose_spacing``
+    at most, each [x, y, yaw, direction] (yaw in radians counter-clockwise in the grid's coordinates,
+    direction 1 forward, -1 reverse, 0 turning in place); ``travelled`` (the distance the reference
+    point drives; ``path_length`` is the cost under the motion model) and ``direction_changes``. A
+    run without a path has none of them but the robot."""
+    out: dict[str, Any] = {"robot": run.robot.model_dump(exclude_none=True)}
+    path = run.result.poses
+    if path is None:
+        return out
+    start = [float(v) for v in path.start]
+    out["segments"] = [{"kind": k, "length": float(n), "radius": float(r)}
+                       for k, n, r in zip(path.kinds, path.lengths, path.radii)]
+    out["segments_start"] = start
+    out["poses"] = np.column_stack([path.poses, path.directions]).tolist()
+    out["pose_spacing"] = float(path.spacing)
+    out["travelled"] = float(path.travelled)
+    out["direction_changes"] = int(path.direction_changes)
+    return out
 
 
 def _convergence(r) -> np.ndarray:

@@ -11,6 +11,8 @@ import numpy as np
 
 from gridnav import _core
 from gridnav.config import PlannerSettings, PlanningConfig, Scenario, planner_info, planner_settings
+from gridnav.config.robot import Robot
+from gridnav.pipelines.pose_planning import PosePlanner, compass_pose, plan_poses
 from gridnav.pipelines.unknown_length import unknown_length
 from gridnav.sources.sensor import new_log_odds_grid
 from gridnav.sources.world import build_world, check_point_free, check_scenario
@@ -82,12 +84,17 @@ def _point(p) -> str:
     return f"({x:g}, {y:g})"
 
 
-def plan(grid: _core.OccupancyGrid, start, goal, **options: Any) -> _core.PlannerResult:
-    """Plan once from ``start`` to ``goal`` ((x, y), world units) on ``grid``; see Planner.
+def plan(grid: _core.OccupancyGrid, start, goal, robot: Robot | None = None, **options: Any) -> _core.PlannerResult:
+    """Plan once from ``start`` to ``goal`` ((x, y), world units) on ``grid``; see Planner. With a
+    ``robot`` (gridnav.Robot: a footprint and a motion model), from pose to pose ((x, y, yaw), yaw in
+    radians counter-clockwise in the grid's coordinates); see PosePlanner.
 
     Raises ValueError for a start or goal that is non-finite, outside the map or on an occupied
-    (or inflated) cell. Running out of budget is a status of the result, not an error.
+    (or inflated) cell, or where the robot's footprint overlaps one. Running out of budget is a status
+    of the result, not an error.
     """
+    if robot is not None:
+        return plan_poses(grid, start, goal, robot, **options)
     return Planner(grid, planner_settings(options, "plan")).plan(start, goal)
 
 
@@ -121,6 +128,7 @@ class PlanningRun:
     unknown_length: float | None = None
     frame: str = "image"
     map_file: str | None = None
+    robot: Robot | None = None
 
 
 def planning_grid(scenario: Scenario, spec: PlanningConfig, log_odds: np.ndarray | None = None) -> _core.OccupancyGrid:
@@ -156,6 +164,8 @@ def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
     spec = spec if spec is not None else scenario.planning
     if spec is None:
         raise ValueError(f"{scenario.source}: the scenario has no [planning] table")
+    if scenario.robot is not None:
+        return run_pose_planning(scenario, spec, log_odds)
     world = check_scenario(scenario)
     for name, point in (("planning.start", spec.start), ("planning.goal", spec.goal)):
         check_point_free(world, *point, name)
@@ -170,6 +180,28 @@ def run_planning(scenario: Scenario, spec: PlanningConfig | None = None,
             raise ValueError(f"planning on the mapped grid (unknown cells {spec.unknown}): {exc}") from None
         raise
     return planning_run(grid, planner, result, spec, mapped)
+
+
+def run_pose_planning(scenario: Scenario, spec: PlanningConfig, log_odds: np.ndarray | None = None) -> PlanningRun:
+    """Plan the scenario's query for its [robot]: poses with compass headings (the scenario's frame),
+    the footprint checked along every motion. Raises ValueError where the footprint cannot stand at
+    the start or the goal."""
+    robot = scenario.robot
+    check_scenario(scenario)
+    mapped = mapped_grid(scenario, log_odds) if spec.on == "map" else None
+    grid = (build_world(scenario.world) if mapped is None
+            else _core.OccupancyGrid.from_log_odds(mapped, spec.occupied_above, spec.unknown))
+    planner = PosePlanner(grid, robot, **spec.settings().model_dump())
+    try:
+        result = planner.plan(compass_pose(spec.start), compass_pose(spec.goal))
+    except ValueError as exc:
+        where = f"planning on the mapped grid (unknown cells {spec.unknown})" if spec.on == "map" else "planning"
+        raise ValueError(f"{where}: {exc}") from None
+    return PlanningRun(
+        result=result, occupied=grid.cells.copy(), inflated=grid.cells.copy(), spec=spec,
+        keep_running=planner.keep_running, gamma=result.gamma, geometry=grid.geometry,
+        log_odds=None if mapped is None else mapped.log_odds.copy(),
+        unknown_length=None if mapped is None else unknown_length(mapped, result.path), robot=robot)
 
 
 def planning_run(grid: _core.OccupancyGrid, planner: Planner, result: _core.PlannerResult,

@@ -56,6 +56,19 @@ def pose(value: Sequence[float], what: str) -> tuple[float, float, float]:
     return x, y, yaw
 
 
+def compass_pose(value: Sequence[float]) -> tuple[float, float, float]:
+    """A pose of the canonical scene's frame, heading in compass degrees (0 toward smaller y,
+    clockwise), as the core's (x, y, yaw): yaw = radians(heading - 90), as compass_to_angle turns a
+    heading into gridnav's angle."""
+    x, y, heading = pose(value, "pose")
+    return x, y, math.radians(heading - 90.0)
+
+
+def angle_to_compass(yaw: float) -> float:
+    """The core's yaw (radians) as a compass heading in degrees, in [0, 360)."""
+    return (math.degrees(yaw) + 90.0) % 360.0
+
+
 class PosePlanner(_core.PosePlanner):
     """The core's PosePlanner for ``robot`` on ``grid``, with the defaults of PlannerSettings.
 
@@ -89,4 +102,5 @@ def plan_poses(grid: _core.OccupancyGrid, start, goal, robot: Robot, **options: 
     return PosePlanner(grid, robot, **options).plan(start, goal)
 
 
-__all__ = ["PosePlanner", "check_tolerance", "core_footprint", "core_motion", "plan_poses", "pose"]
+__all__ = ["PosePlanner", "angle_to_compass", "check_tolerance", "compass_pose", "core_footprint", "core_motion",
+           "plan_poses", "pose"]
