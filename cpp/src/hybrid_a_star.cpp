@@ -158,8 +158,15 @@ private:
         return std::max(0.0, planar - std::sqrt(2.0) * geometry_.resolution()) / kOctileOverEuclid;
     }
 
+    // The larger of the cost of the model's curve to the goal without obstacles and the 8-neighbour
+    // grid distance of the position to the goal's through the free cells. The latter may exceed the
+    // true distance by up to 8 % (kOctileOverEuclid), so the search is not guaranteed to find the best
+    // path of its lattice; it is much faster than with the admissible bound, whose slack of 8 % of the
+    // distance A* would have to rule out everywhere. (No Hybrid A* is optimal anyway: its nodes keep
+    // the continuous pose they were first reached at.)
     double heuristic(const Pose2& p) const {
-        const double planar = planar_lower_bound(p);
+        const Cell c = geometry_.world_to_cell(p.x, p.y);
+        const double planar = field_[static_cast<std::size_t>(geometry_.linear_index(c))];
         if (!std::isfinite(planar)) return kInf;
         return std::max(planar, p_.space.distance(p, p_.goal.state));
     }

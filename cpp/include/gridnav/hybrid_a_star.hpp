@@ -8,11 +8,13 @@
 // cheapest curve to the goal (Dubins, Reeds-Shepp) from the nodes it expands, and ends the search when
 // that curve is collision-free: the path ends exactly at the goal pose.
 //
-// The heuristic is the larger of two lower bounds of the cost to go: the cost of the model's cheapest
-// curve to the goal without obstacles, and the obstacle-aware distance of the position to the goal's
-// in the plane, computed once per query by Dijkstra over the free cells (8 neighbours) and divided by
-// 1.0824, the largest ratio of an 8-neighbour path's length to the straight distance it covers, so
-// that it stays below the length of any path through the free cells.
+// The heuristic is the larger of two estimates of the cost to go: the cost of the model's cheapest
+// curve to the goal without obstacles (a lower bound), and the obstacle-aware distance of the position
+// to the goal's in the plane, computed once per query by Dijkstra over the free cells (8 neighbours),
+// which may exceed the true distance by up to 8 % (the largest ratio of an 8-neighbour path's length to
+// the straight distance it covers, 1.0824): the search is fast, and not guaranteed to find the best
+// path of its lattice. An analytic curve is refused unchecked only where it is shorter than a true
+// lower bound of the plane's distance (that field less a cell's diagonal, divided by 1.0824).
 //
 // Deterministic: no random draws, ties in the open list go to the node made first. It is complete on
 // its lattice (the search ends with a path or a proof that the lattice holds none, stop reason
