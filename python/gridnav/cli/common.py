@@ -101,7 +101,11 @@ def comma_numbers(text: str, form: str) -> list[float]:
 
 
 def points(form: str):
+    """A parser of 'X,Y' (or 'X,Y,HEADING'); 'X,Y[,YAW]' takes either two or three numbers."""
     def parse(text: str) -> list[float]:
+        if "[" in form:
+            return comma_numbers(text, form.replace("[", "").replace("]", "") if text.count(",") == 2
+                                 else form[:form.index("[")])
         return comma_numbers(text, form)
 
     parse.__name__ = form  # argparse names the type in its messages
@@ -132,6 +136,9 @@ def add_schema_options(parser: argparse.ArgumentParser, model: type[BaseModel], 
             form = {2: "X,Y", 3: "X,Y,HEADING"}[len(typing.get_args(annotation))]
             kwargs["type"] = points(form)
             kwargs["metavar"] = form
+        elif _point_or_pose(annotation):
+            kwargs["type"] = points("X,Y[,YAW]")
+            kwargs["metavar"] = "X,Y[,YAW]"
         else:
             kwargs["type"] = annotation
         kwargs["help"] = help_text.replace("%", "%%")
@@ -147,6 +154,15 @@ def add_old_names(parser: argparse.ArgumentParser, name: str, kwargs: dict[str, 
     for old in old_names:
         parser.add_argument(old, **{**kwargs, "help": argparse.SUPPRESS}, action=OldOptionName,
                             new_name=option_name((name,)))
+
+
+def _point_or_pose(annotation: Any) -> bool:
+    """A union of a 2-tuple and a 3-tuple: a point, or a pose with a heading."""
+    if typing.get_origin(annotation) not in (typing.Union, types.UnionType):
+        return False
+    sizes = sorted(len(typing.get_args(_without_none(a))) for a in typing.get_args(annotation)
+                   if typing.get_origin(_without_none(a)) is tuple)
+    return sizes == [2, 3]
 
 
 def _without_none(annotation: Any) -> Any:

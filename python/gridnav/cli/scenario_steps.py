@@ -32,13 +32,19 @@ def report_planning(name: str, run: PlanningRun) -> None:
     r, s = run.result, run.spec
     info = planner_info(s.planner)
     unit = " m" if length_unit(run) == "m" else ""
-    if not r.solved and not info.samples:
+    if not r.solved and r.stop_reason == "search_complete":
         say(f"plan: {name}: no path exists (the search is complete, {r.elapsed_s:.3f} s)")
         return
     if not r.solved:
         say(f"plan: {name} found no path: {r.iterations} iterations in {r.elapsed_s:.2f} s ({r.stop_reason})")
         return
     unknown = "" if run.unknown_length is None else f", {run.unknown_length:.2f}{unit} through unknown cells"
+    if r.poses is not None:
+        work = (f"{r.iterations} expansions" if info.kind == "lattice-search"
+                else f"{r.iterations} iterations, {r.tree.size} vertices")
+        say(f"plan: {name} solved: path cost {r.path_length:.2f}{unit}, {r.poses.travelled:.2f}{unit} driven, "
+            f"{r.poses.direction_changes} changes of direction{unknown}, {work} in {r.elapsed_s:.3f} s")
+        return
     if not info.samples:
         say(f"plan: {name} solved: path {r.path_length:.2f}{unit} long{unknown}, {len(r.path) - 2} corners, "
             f"in {r.elapsed_s:.3f} s")

@@ -144,8 +144,13 @@ class Scenario(StrictModel):
 
     @model_validator(mode="after")
     def _poses_for_a_robot(self) -> "Scenario":
+        self.check_query()
+        return self
+
+    def check_query(self) -> None:
+        """Raise ValueError unless the query is poses with a [robot] and points without one."""
         if self.planning is None:
-            return self
+            return
         for name in ("start", "goal"):
             value = getattr(self.planning, name)
             if self.robot is not None and len(value) != 3:
@@ -154,7 +159,13 @@ class Scenario(StrictModel):
             if self.robot is None and len(value) == 3:
                 raise ValueError(f"planning.{name} {list(value)} has a heading, but the scenario has no [robot] "
                                  f"table: a point robot plans between points [x, y]")
-        return self
+
+    def with_robot(self, robot: "Robot | None", source: str) -> "Scenario":
+        """The same scenario with ``robot`` as its [robot] (None: a point); the query is checked by the
+        caller once it is replaced too (check_query)."""
+        copy = self.model_copy(update={"robot": robot})
+        copy._source = self._source
+        return copy
 
     @property
     def source(self) -> str:

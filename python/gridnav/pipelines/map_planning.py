@@ -29,7 +29,10 @@ from gridnav.config import PlannerSettings, PlanningConfig
 from gridnav.config.planner_settings import validated
 from gridnav.formats.grid_pose import GridPose
 from gridnav.formats.loaded_map import LoadedMap
+from gridnav.config.robot import Robot
 from gridnav.pipelines.planning import PlanningRun, Planner, planning_run
+from gridnav.pipelines.pose_planning import PosePlanner
+from gridnav.pipelines.unknown_length import unknown_length
 from gridnav.sources.world import check_point_free
 
 # The side, in world units, of the map PlannerSettings' distance defaults are designed for.
@@ -97,37 +100,51 @@ class MapPlanningRun(PlanningRun):
         return float(x), float(y)
 
 
-def run_map_planning(loaded: LoadedMap, spec: PlanningConfig) -> MapPlanningRun:
+def run_map_planning(loaded: LoadedMap, spec: PlanningConfig, robot: Robot | None = None) -> MapPlanningRun:
     """Plan ``spec``'s query (in the map's world frame) on ``loaded``'s grid thresholded by ``spec``
-    (occupied_above, unknown), with the core's Planner, in the grid's frame. Raises ValueError
-    when the start or goal lies outside the map or on a cell that is occupied (unknown under
-    "occupied", or within the robot radius of an obstacle)."""
+    (occupied_above, unknown), with the core's Planner (or, for a ``robot`` with a heading, its
+    PosePlanner: the query is then poses (x, y, yaw), yaw in radians counter-clockwise), in the grid's
+    frame. Raises ValueError when the start or goal lies outside the map or on a cell that is occupied
+    (unknown under "occupied", or within the robot radius of an obstacle, or under the footprint)."""
     grid, pose, map_file = loaded.grid, loaded.pose, str(loaded.source)
     occupancy = _core.OccupancyGrid.from_log_odds(grid, spec.occupied_above, spec.unknown)
     query = spec
     if pose.turned:
-        start, goal = (tuple(float(v) for v in pose.to_grid(p)) for p in (spec.start, spec.goal))
+        start, goal = (tuple(float(v) for v in pose.to_grid(p[:2])) + tuple(float(v) - pose.yaw for v in p[2:])
+                       for p in (spec.start, spec.goal))
         query = spec.model_copy(update={"start": start, "goal": goal})
     known = grid.known_mask()
     try:
         for what, given, point in (("start", spec.start, query.start), ("goal", spec.goal, query.goal)):
             # On a turned map the message gives the point as the user did, then where it is on the grid.
             name = f"{what} ({given[0]:g}, {given[1]:g}), in the grid's frame" if pose.turned else what
-            if spec.unknown == "occupied" and grid.geometry.contains_point(*point):
-                ix, iy = grid.geometry.world_to_cell(*point)
+            if spec.unknown == "occupied" and grid.geometry.contains_point(*point[:2]):
+                ix, iy = grid.geometry.world_to_cell(*point[:2])
                 if not known[iy, ix]:
                     raise ValueError(f"{name} ({point[0]:g}, {point[1]:g}) stands on an unknown cell, which "
                                      f"counts as occupied")
-            check_point_free(occupancy, *point, name)
-        planner = Planner(occupancy, query.settings())
-        result = planner.plan(query.start, query.goal)
+            if robot is None:
+                check_point_free(occupancy, *point, name)
+        if robot is not None:
+            planner = PosePlanner(occupancy, robot, **query.settings().model_dump())
+            result = planner.plan(query.start, query.goal)
+        else:
+            planner = Planner(occupancy, query.settings())
+            result = planner.plan(query.start, query.goal)
     except ValueError as exc:
         raise ValueError(f"{map_file}: planning on the map (unknown cells {spec.unknown}): {exc}") from None
-    run = planning_run(occupancy, planner, result, spec, grid, frame=loaded.frame, map_file=map_file)
+    if robot is not None:
+        run = PlanningRun(result=result, occupied=occupancy.cells.copy(), inflated=occupancy.cells.copy(), spec=spec,
+                          keep_running=planner.keep_running, gamma=result.gamma, geometry=occupancy.geometry,
+                          log_odds=grid.log_odds.copy(), unknown_length=unknown_length(grid, result.path),
+                          frame=loaded.frame, map_file=map_file, robot=robot)
+    else:
+        run = planning_run(occupancy, planner, result, spec, grid, frame=loaded.frame, map_file=map_file)
     return MapPlanningRun(**{f.name: getattr(run, f.name) for f in dataclasses.fields(run)}, pose=pose)
 
 
-def plan_on_map(loaded: LoadedMap, start: Sequence[float], goal: Sequence[float], **options: Any) -> MapPlanningRun:
+def plan_on_map(loaded: LoadedMap, start: Sequence[float], goal: Sequence[float], robot: Robot | None = None,
+                **options: Any) -> MapPlanningRun:
     """Plan from ``start`` to ``goal`` ((x, y) in the map's world frame and units: metres for a ROS
     map) on a map read from a file (``gridnav.load_map``).
 
@@ -137,10 +154,11 @@ def plan_on_map(loaded: LoadedMap, start: Sequence[float], goal: Sequence[float]
     module's docstring). The MapPlanningRun keeps the grid's log-odds, the path's
     ``unknown_length``, and the path in the world frame (``path``; a ROS map whose origin has a yaw
     is planned in its grid's frame, see the module's docstring). Raises ValueError for a bad option
-    or a start or goal that is not on a free cell.
+    or a start or goal that is not on a free cell. With a ``robot`` (gridnav.Robot), start and goal
+    are poses (x, y, yaw), yaw in radians counter-clockwise from the map frame's x axis.
     """
     spec = map_planning_spec(loaded.geometry, start, goal, loaded.default_occupied_above, "plan_on_map", **options)
-    return run_map_planning(loaded, spec)
+    return run_map_planning(loaded, spec, robot)
 
 
 __all__ = ["CANONICAL_SIDE", "MapPlanningRun", "map_planning_spec", "plan_on_map", "run_map_planning",

@@ -31,7 +31,7 @@ def run_scenario_planning(scenario: Scenario, log_odds: np.ndarray | None = None
     spec = scenario.planning
     run = run_planning(scenario, spec, log_odds)
     optimum = gap = None
-    if spec.on == "world" and spec.robot_radius == 0:
+    if spec.on == "world" and spec.robot_radius == 0 and scenario.robot is None:
         optimum, _ = shortest_path(build_world(scenario.world), spec.start, spec.goal)
         if planner_info(spec.planner).anytime and run.result.solved:
             gap = run.result.path_length / optimum - 1

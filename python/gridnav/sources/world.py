@@ -45,7 +45,7 @@ def check_scenario(scenario: Scenario, world: _core.OccupancyGrid | None = None)
     if scenario.mapping.extra_pose is not None:
         points.append(("mapping.extra_pose", *scenario.mapping.extra_pose[:2]))
     if scenario.planning is not None:
-        points += [("planning.start", *scenario.planning.start), ("planning.goal", *scenario.planning.goal)]
+        points += [("planning.start", *scenario.planning.start[:2]), ("planning.goal", *scenario.planning.goal[:2])]
     try:
         for name, x, y in points:
             check_point_free(world, x, y, name)
