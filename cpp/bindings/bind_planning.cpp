@@ -408,9 +408,9 @@ void bind_planning(py::module_& m) {
         py::init([](const OccupancyGrid& grid, const Footprint& footprint, const MotionModel& motion,
                     const std::string& planner, const std::string& nearest, double step, double goal_bias,
                     double goal_radius, py::handle max_iterations, double time_limit, std::optional<bool> keep_running,
-                    std::optional<double> gamma, py::handle seed, double check_tolerance) {
+                    std::optional<double> gamma, py::handle seed, bool shortcut, double check_tolerance) {
             const PlannerOptions o = make_options(planner, nearest, step, goal_bias, goal_radius, max_iterations,
-                                                  time_limit, keep_running, gamma, 0.0, seed, false);
+                                                  time_limit, keep_running, gamma, 0.0, seed, shortcut);
             const Robot robot{footprint, motion, check_tolerance};
             try {
                 py::gil_scoped_release release;  // the free cells and the checker's tables
@@ -422,9 +422,10 @@ void bind_planning(py::module_& m) {
         py::keep_alive<1, 2>(), py::arg("grid"), py::arg("footprint"), py::arg("motion"), py::kw_only(),
         py::arg("planner"), py::arg("nearest"), py::arg("step"), py::arg("goal_bias"), py::arg("goal_radius"),
         py::arg("max_iterations").none(true), py::arg("time_limit"), py::arg("keep_running").none(true),
-        py::arg("gamma").none(true), py::arg("seed"), py::arg("check_tolerance"),
-        "The options are the point planner's (Planner) but robot_radius and shortcut; the distance and\n"
-        "the step are the cost of the model's curves (their length without cost factors).")
+        py::arg("gamma").none(true), py::arg("seed"), py::arg("shortcut"), py::arg("check_tolerance"),
+        "The options are the point planner's (Planner) but robot_radius; the distance and the step are the\n"
+        "cost of the model's curves (their length without cost factors). shortcut: drop the path's\n"
+        "waypoints where the cheapest curve between two non-adjacent ones is cheaper and certified free.")
         .def("plan", &checked_pose_plan, py::arg("start"), py::arg("goal"),
              "Plan from start to goal, each (x, y, yaw): yaw in radians, counter-clockwise in the grid's\n"
              "coordinates. Raises ValueError for a pose that is non-finite, outside the map, or where the\n"

@@ -212,13 +212,18 @@ private:
 
     void solve(std::size_t i, const Curve& tail, long long expansions) {
         std::vector<CurveSegment> segments(tail.segments.rbegin(), tail.segments.rend());
+        std::vector<Pose2> waypoints;
         for (long long v = static_cast<long long>(i); nodes_[static_cast<std::size_t>(v)].parent >= 0;
              v = nodes_[static_cast<std::size_t>(v)].parent) {
+            waypoints.push_back(nodes_[static_cast<std::size_t>(v)].pose);
             segments.push_back(nodes_[static_cast<std::size_t>(v)].via);
         }
+        waypoints.push_back(p_.start);
         std::reverse(segments.begin(), segments.end());
+        std::reverse(waypoints.begin(), waypoints.end());
+        if (waypoints.back() != p_.goal.state) waypoints.push_back(p_.goal.state);
         Curve path{p_.start, std::move(segments)};
-        set_pose_path(r_, std::move(path), model_, geometry_.resolution() / 4.0);
+        set_pose_path(r_, std::move(path), model_, geometry_.resolution() / 4.0, std::move(waypoints));
         record_improvement(r_, expansions, p_.budget.seconds(), r_.path_length);
         r_.stop_reason = StopReason::FirstSolution;
     }

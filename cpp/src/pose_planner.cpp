@@ -74,8 +74,48 @@ PlannerResult PosePlanner::plan(const Pose2& start, const Pose2& goal) const {
     const PoseProblem problem{{space_, validity_, start, StateGoal<Pose2>{goal, o.goal_radius}, budget, o}};
     std::mt19937_64 rng(o.seed);
     planner.run_poses(problem, rng, r);
+    if (o.shortcut && r.status == PlannerStatus::Solved && r.poses && r.poses->waypoints.size() > 2) {
+        const double t = budget.seconds();
+        ShortcutReport report;
+        report.path_before = r.path;
+        report.length_before = r.path_length;
+        std::vector<Pose2> shortened = shortcut_waypoints(r.poses->waypoints);
+        if (shortened.size() < r.poses->waypoints.size()) space_.set_path(r, shortened);
+        report.time_s = budget.seconds() - t;
+        r.shortcut = std::move(report);
+    }
     r.elapsed_s = budget.seconds();
     return r;
+}
+
+std::vector<Pose2> PosePlanner::shortcut_waypoints(std::vector<Pose2> w) const {
+    // Greedy rounds: from each kept pose, the farthest of the next kShortcutWindow poses that the
+    // model's cheapest curve reaches more cheaply than the path does, with a certified free curve.
+    constexpr std::size_t kShortcutWindow = 48;
+    constexpr int kRounds = 8;
+    for (int round = 0; round < kRounds && w.size() > 2; ++round) {
+        std::vector<double> along(w.size(), 0.0);  // the path's cost from w[0] to each pose
+        for (std::size_t k = 1; k < w.size(); ++k) along[k] = along[k - 1] + space_.distance(w[k - 1], w[k]);
+        std::vector<Pose2> kept{w.front()};
+        std::size_t i = 0;
+        bool changed = false;
+        while (i + 1 < w.size()) {
+            std::size_t next = i + 1;
+            for (std::size_t j = std::min(w.size() - 1, i + kShortcutWindow); j > i + 1; --j) {
+                const Curve c = space_.curve(w[i], w[j]);
+                if (curve_cost(robot_.motion, c) < along[j] - along[i] - 1e-9 && checker_.curve_free(c)) {
+                    next = j;
+                    changed = true;
+                    break;
+                }
+            }
+            kept.push_back(w[next]);
+            i = next;
+        }
+        w.swap(kept);
+        if (!changed) break;
+    }
+    return w;
 }
 
 }  // namespace gridnav

@@ -44,9 +44,11 @@ bool Se2Space::sample_free(std::mt19937_64& rng, State& out) const {
     return true;
 }
 
-void set_pose_path(PlannerResult& r, Curve curve, const MotionModel& model, double spacing) {
+void set_pose_path(PlannerResult& r, Curve curve, const MotionModel& model, double spacing,
+                   std::vector<Pose2> waypoints) {
     PosePath path;
     path.curve = std::move(curve);
+    path.waypoints = std::move(waypoints);
     path.spacing = spacing;
     path.samples = sample_curve(path.curve, spacing);
     path.travelled = path.curve.length();
@@ -69,7 +71,7 @@ void Se2Space::set_path(PlannerResult& r, const std::vector<State>& points) cons
         joined.segments.insert(joined.segments.end(), piece.segments.begin(), piece.segments.end());
     }
     // A quarter of a cell: the pictures' outlines and the independent checks read the poses this dense.
-    set_pose_path(r, std::move(joined), *model_, free_cells_->grid().geometry().resolution() / 4.0);
+    set_pose_path(r, std::move(joined), *model_, free_cells_->grid().geometry().resolution() / 4.0, points);
 }
 
 double Se2Space::free_measure() const {

@@ -59,6 +59,9 @@ struct ShortcutReport {
 // pictures and checks, at most `spacing` apart (in length; in radians along a turn in place).
 struct PosePath {
     Curve curve;
+    // The poses the curve joins by the model's cheapest curves (a tree's vertices; Hybrid A*'s nodes
+    // and the goal): what the shortcut joins anew.
+    std::vector<Pose2> waypoints;
     std::vector<CurvePoint> samples;
     double spacing = 0.0;
     double travelled = 0.0;      // the distance the reference point drives; the result's path_length is the cost

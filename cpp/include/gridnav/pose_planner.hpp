@@ -6,6 +6,7 @@
 // robot's (rrt.hpp ...), on the pose space; every path certified collision-free for the footprint
 // along its continuous motion (footprint_check.hpp). Seeded and reproducible as Planner is.
 #include <chrono>
+#include <vector>
 
 #include "gridnav/footprint_check.hpp"
 #include "gridnav/free_cell_sampler.hpp"
@@ -47,6 +48,10 @@ public:
     PlannerResult plan(const Pose2& start, const Pose2& goal) const;
 
 private:
+    // The shortcut (options.shortcut): waypoints dropped where the model's cheapest curve between two
+    // non-adjacent ones is cheaper than the path between them and certified free.
+    std::vector<Pose2> shortcut_waypoints(std::vector<Pose2> waypoints) const;
+
     // `started`: when construction began, for setup_s.
     PosePlanner(const OccupancyGrid& grid, const Robot& robot, const PlannerOptions& options,
                 std::chrono::steady_clock::time_point started);

@@ -41,7 +41,8 @@ private:
 
 // Sets `r` solved with `curve` as its path (PlannerResult::poses; `path` the positions of its samples,
 // `spacing` apart at most) and the curve's cost under `model` as path_length.
-void set_pose_path(PlannerResult& r, Curve curve, const MotionModel& model, double spacing);
+void set_pose_path(PlannerResult& r, Curve curve, const MotionModel& model, double spacing,
+                   std::vector<Pose2> waypoints = {});
 
 class Se2Space {
 public:

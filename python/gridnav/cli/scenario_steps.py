@@ -44,6 +44,9 @@ def report_planning(name: str, run: PlanningRun) -> None:
                 else f"{r.iterations} iterations, {r.tree.size} vertices")
         say(f"plan: {name} solved: path cost {r.path_length:.2f}{unit}, {r.poses.travelled:.2f}{unit} driven, "
             f"{r.poses.direction_changes} changes of direction{unknown}, {work} in {r.elapsed_s:.3f} s")
+        if r.shortcut is not None:
+            say(f"plan: the shortcut: {r.shortcut.length_before:.2f}{unit} -> {r.path_length:.2f}{unit} in "
+                f"{1000 * r.shortcut.time_s:.2f} ms")
         return
     if not info.samples:
         say(f"plan: {name} solved: path {r.path_length:.2f}{unit} long{unknown}, {len(r.path) - 2} corners, "

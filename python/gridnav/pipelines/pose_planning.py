@@ -73,21 +73,20 @@ class PosePlanner(_core.PosePlanner):
     """The core's PosePlanner for ``robot`` on ``grid``, with the defaults of PlannerSettings.
 
     Options (keywords): planner, nearest, step, goal_bias, goal_radius, max_iterations, time_limit,
-    keep_running, gamma, seed (see ``gridnav.PlannerSettings``); robot_radius and shortcut do not apply
+    keep_running, gamma, seed, shortcut (see ``gridnav.PlannerSettings``); robot_radius does not apply
     (the footprint is the robot's shape). An unknown option raises TypeError, a bad value ValueError."""
 
     def __init__(self, grid: _core.OccupancyGrid, robot: Robot, **options: Any) -> None:
         if not isinstance(robot, Robot):
             raise TypeError(f"PosePlanner: robot must be a gridnav.Robot, got {type(robot).__name__}")
-        for name in ("robot_radius", "shortcut"):
-            if options.get(name):
-                raise ValueError(f"PosePlanner: {name} does not apply to a robot with a footprint")
+        if options.get("robot_radius"):
+            raise ValueError("PosePlanner: robot_radius does not apply to a robot with a footprint (its shape is "
+                             "the footprint)")
         settings = planner_settings(options, "PosePlanner")
         if not planner_info(settings.planner).poses:
             raise ValueError(f"PosePlanner: planner {settings.planner!r} plans for a point robot only")
         core = settings.core_options()
-        for name in ("robot_radius", "shortcut"):
-            core.pop(name, None)
+        core.pop("robot_radius", None)
         super().__init__(grid, core_footprint(robot), core_motion(robot), **core,
                          check_tolerance=check_tolerance(robot, grid))
         self.robot = robot
