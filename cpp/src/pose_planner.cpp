@@ -74,13 +74,15 @@ PlannerResult PosePlanner::plan(const Pose2& start, const Pose2& goal) const {
     const PoseProblem problem{{space_, validity_, start, StateGoal<Pose2>{goal, o.goal_radius}, budget, o}};
     std::mt19937_64 rng(o.seed);
     planner.run_poses(problem, rng, r);
-    if (o.shortcut && r.status == PlannerStatus::Solved && r.poses && r.poses->waypoints.size() > 2) {
+    if (o.shortcut && r.status == PlannerStatus::Solved && r.poses) {
         const double t = budget.seconds();
         ShortcutReport report;
         report.path_before = r.path;
         report.length_before = r.path_length;
-        std::vector<Pose2> shortened = shortcut_waypoints(r.poses->waypoints);
-        if (shortened.size() < r.poses->waypoints.size()) space_.set_path(r, shortened);
+        if (r.poses->waypoints.size() > 2) {
+            std::vector<Pose2> shortened = shortcut_waypoints(r.poses->waypoints);
+            if (shortened.size() < r.poses->waypoints.size()) space_.set_path(r, shortened);
+        }
         report.time_s = budget.seconds() - t;
         r.shortcut = std::move(report);
     }

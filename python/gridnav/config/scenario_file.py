@@ -12,17 +12,22 @@ from gridnav.config.planner_settings import validated
 from gridnav.config.scenario import Scenario
 
 CANONICAL_SCENARIO = "canonical.toml"
+# The scenarios the package ships, by name (python/gridnav/data/NAME.toml): the canonical one, the
+# canonical map with a car, and a parallel-parking scene that needs reverse.
+SHIPPED_SCENARIOS = ("canonical", "canonical-car", "parallel-parking")
 
 
 def load_scenario(path: str | Path | None = None) -> Scenario:
-    """Read and validate a scenario file; ``None`` gives the canonical scenario.
+    """Read and validate a scenario file; ``None`` gives the canonical scenario, and a name of
+    SHIPPED_SCENARIOS that is not a file here gives the package's own.
 
     Raises ConfigError (a ValueError) naming the file, the ``table.key``, the value and what was
     expected, and OSError when the file cannot be read.
     """
-    if path is None:
-        text = resources.files("gridnav").joinpath("data", CANONICAL_SCENARIO).read_text(encoding="utf-8")
-        source = f"<gridnav>/{CANONICAL_SCENARIO}"
+    if path is None or (str(path) in SHIPPED_SCENARIOS and not Path(path).exists()):
+        name = CANONICAL_SCENARIO if path is None else f"{path}.toml"
+        text = resources.files("gridnav").joinpath("data", name).read_text(encoding="utf-8")
+        source = f"<gridnav>/{name}"
     else:
         text = Path(path).read_text(encoding="utf-8")
         source = str(path)
