@@ -24,7 +24,7 @@ double norm_of(const Point& v) { return std::hypot(v.x, v.y); }
 // The angle turned to go from heading a to heading b (counter-clockwise), in [0, 2 pi). A result
 // within rounding of a full turn is no turn: it comes from a zero arc computed as -epsilon.
 double ccw(double a, double b) {
-    double d = std::fmod(b - a, kTwoPi);
+    double d = fmod_two_pi(b - a);
     if (d < 0.0) d += kTwoPi;
     return d >= kTwoPi - kNegligible ? 0.0 : d;
 }
@@ -102,11 +102,10 @@ std::optional<Word> three_arcs(const UnitGoal& g, int outer) {
 
 }  // namespace
 
-std::vector<Curve> dubins_curves(double radius, const Pose2& from, const Pose2& to) {
-    const UnitGoal g = unit_goal(from, to, radius);
-    std::vector<Curve> out;
+std::size_t dubins_words(const UnitGoal& g, Word (&out)[kMaxDubinsWords]) {
+    std::size_t n = 0;
     auto add = [&](const std::optional<Word>& w) {
-        if (w) out.push_back(curve_of_word(from, radius, *w));
+        if (w) out[n++] = *w;
     };
     add(same_side(g, +1));      // LSL
     add(same_side(g, -1));      // RSR
@@ -114,7 +113,7 @@ std::vector<Curve> dubins_curves(double radius, const Pose2& from, const Pose2& 
     add(opposite_side(g, -1));  // RSL
     add(three_arcs(g, -1));     // RLR
     add(three_arcs(g, +1));     // LRL
-    return out;
+    return n;
 }
 
 }  // namespace gridnav::detail

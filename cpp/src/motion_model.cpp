@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -83,6 +84,68 @@ void check_drivable(const MotionModel& model, const Curve& curve) {
     }
 }
 
+// Switches between forward and reverse along segments [first, last) (turns in place do not count).
+int direction_changes_of(const CurveSegment* first, const CurveSegment* last) {
+    int changes = 0, previous = 0;
+    for (const CurveSegment* s = first; s != last; ++s) {
+        const int d = direction_of(*s);
+        if (d == 0) continue;
+        if (previous != 0 && d != previous) ++changes;
+        previous = d;
+    }
+    return changes;
+}
+
+// The cost of segments [first, last), in one order of additions, so that curve_cost of a curve and
+// shortest_curve_cost of the same word's segments agree bit for bit.
+double cost_of(const MotionModel& model, const CurveSegment* first, const CurveSegment* last) {
+    double total = 0.0;
+    for (const CurveSegment* s = first; s != last; ++s) total += std::abs(s->length) * rate_of(model, *s);
+    return total + model.gear_change_cost * direction_changes_of(first, last);
+}
+
+double cost_of(const MotionModel& model, const detail::TidySegments& segments) {
+    return cost_of(model, segments.begin(), segments.end());
+}
+
+// Validates the model and the poses (std::invalid_argument naming `fn`) and tells whether they
+// coincide, in which case the cheapest curve is the empty one; `scale` is set either way.
+bool checked_coincident(const MotionModel& model, const Pose2& from, const Pose2& to, const char* fn, double& scale) {
+    validate(model);
+    check_pose(from, fn, "from");
+    check_pose(to, fn, "to");
+    scale = scale_of(model, from, to);
+    const double near = kNegligible * scale;
+    return std::abs(to.x - from.x) <= near && std::abs(to.y - from.y) <= near &&
+           std::abs(detail::wrap_angle_fast(to.yaw - from.yaw)) <= kNegligible;
+}
+
+// Calls `visit` with every admissible word of the car-like model from `from` to `to` (not
+// coincident), in the fixed order of the words. Words stay on the stack.
+template <class Visit>
+void for_each_word(const MotionModel& model, const Pose2& from, const Pose2& to, Visit&& visit) {
+    const double r = model.turning_radius;
+    if (model.kind == MotionKind::Dubins) {
+        detail::Word words[detail::kMaxDubinsWords];
+        const std::size_t n = detail::dubins_words(detail::unit_goal(from, to, r), words);
+        for (std::size_t i = 0; i < n; ++i) visit(words[i]);
+    } else {
+        detail::Word words[detail::kMaxReedsSheppWords];
+        const std::size_t n = detail::reeds_shepp_words(detail::unit_goal(from, to, r), words);
+        for (std::size_t i = 0; i < n; ++i) visit(words[i]);
+    }
+}
+
+// A lower bound of the cost of `word`'s tidy segments at `radius`, for any cost factors: its length
+// (every rate is at least 1 and a gear change costs at least 0), less what tidying can take off: the
+// dropped segments (at most kNegligible radii each) and the rounding of the products and sums
+// (a few units of 1e-16 relative), here with a wide margin of 1e-9.
+double cost_bound(const detail::Word& word, double radius) {
+    double length = 0.0;
+    for (const detail::WordSegment& s : word) length += std::abs(s.length);
+    return (length * (1.0 - 1e-9) - 2.0 * detail::kMaxWordSegments * kNegligible) * radius;
+}
+
 }  // namespace
 
 const char* motion_kind_name(MotionKind kind) {
@@ -130,20 +193,16 @@ void validate(const MotionModel& model) {
 }
 
 std::vector<Curve> candidate_curves(const MotionModel& model, const Pose2& from, const Pose2& to) {
-    validate(model);
-    check_pose(from, "shortest_curve", "from");
-    check_pose(to, "shortest_curve", "to");
-    const double scale = scale_of(model, from, to);
-    const double near = kNegligible * scale;
-    if (std::abs(to.x - from.x) <= near && std::abs(to.y - from.y) <= near &&
-        std::abs(wrap_angle(to.yaw - from.yaw)) <= kNegligible) {
-        return {Curve{from, {}}};
-    }
+    double scale = 0.0;
+    if (checked_coincident(model, from, to, "shortest_curve", scale)) return {Curve{from, {}}};
     std::vector<Curve> curves;
-    switch (model.kind) {
-        case MotionKind::Dubins: curves = detail::dubins_curves(model.turning_radius, from, to); break;
-        case MotionKind::ReedsShepp: curves = detail::reeds_shepp_curves(model.turning_radius, from, to); break;
-        case MotionKind::PointTurn: curves = {detail::point_turn_curve(from, to, scale)}; break;
+    if (model.kind == MotionKind::PointTurn) {
+        curves.push_back(detail::point_turn_segments(from, to, scale).curve(from));
+    } else {
+        curves.reserve(model.kind == MotionKind::ReedsShepp ? detail::kMaxReedsSheppWords : detail::kMaxDubinsWords);
+        for_each_word(model, from, to, [&](const detail::Word& word) {
+            curves.push_back(detail::segments_of_word(model.turning_radius, word).curve(from));
+        });
     }
     std::vector<std::pair<double, std::size_t>> order;
     order.reserve(curves.size());
@@ -162,22 +221,32 @@ Curve shortest_curve(const MotionModel& model, const Pose2& from, const Pose2& t
     return std::move(curves.front());
 }
 
+double shortest_curve_cost(const MotionModel& model, const Pose2& from, const Pose2& to) {
+    double scale = 0.0;
+    if (checked_coincident(model, from, to, "shortest_curve_cost", scale)) return 0.0;
+    if (model.kind == MotionKind::PointTurn) return cost_of(model, detail::point_turn_segments(from, to, scale));
+    // The least of the costs candidate_curves sorts by, each from the same segments. A cost is never
+    // NaN (a NaN length is dropped as negligible), so the least is the first of the sorted; a word
+    // whose bound exceeds the least so far costs more than it and is not tidied.
+    const double r = model.turning_radius;
+    double best = std::numeric_limits<double>::infinity();
+    bool any = false;
+    for_each_word(model, from, to, [&](const detail::Word& word) {
+        any = true;
+        if (cost_bound(word, r) > best) return;
+        best = std::min(best, cost_of(model, detail::segments_of_word(r, word)));
+    });
+    if (!any) throw std::logic_error("shortest_curve_cost: no word admitted the goal");
+    return best;
+}
+
 double curve_cost(const MotionModel& model, const Curve& curve) {
     check_drivable(model, curve);
-    double total = 0.0;
-    for (const CurveSegment& s : curve.segments) total += std::abs(s.length) * rate_of(model, s);
-    return total + model.gear_change_cost * direction_changes(curve);
+    return cost_of(model, curve.segments.data(), curve.segments.data() + curve.segments.size());
 }
 
 int direction_changes(const Curve& curve) {
-    int changes = 0, last = 0;
-    for (const CurveSegment& s : curve.segments) {
-        const int d = direction_of(s);
-        if (d == 0) continue;
-        if (last != 0 && d != last) ++changes;
-        last = d;
-    }
-    return changes;
+    return direction_changes_of(curve.segments.data(), curve.segments.data() + curve.segments.size());
 }
 
 Curve truncate_by_cost(const MotionModel& model, const Curve& curve, double cost) {

@@ -6,17 +6,22 @@
 
 namespace gridnav::detail {
 
-Curve point_turn_curve(const Pose2& from, const Pose2& to, double scale) {
-    Curve curve{from, {}};
+TidySegments point_turn_segments(const Pose2& from, const Pose2& to, double scale) {
+    TidySegments tidy;
     const double dx = to.x - from.x, dy = to.y - from.y;
     const double distance = std::hypot(dx, dy);
     if (distance > kNegligible * scale) {
-        const double face = wrap_angle(std::atan2(dy, dx) - from.yaw);
-        append_tidy(curve, {SegmentKind::TurnInPlace, face, 0.0}, kNegligible);
-        append_tidy(curve, {SegmentKind::Straight, distance, 0.0}, kNegligible * scale);
+        const double face = wrap_angle_fast(std::atan2(dy, dx) - from.yaw);
+        tidy.append({SegmentKind::TurnInPlace, face, 0.0}, kNegligible);
+        tidy.append({SegmentKind::Straight, distance, 0.0}, kNegligible * scale);
     }
-    append_tidy(curve, {SegmentKind::TurnInPlace, wrap_angle(to.yaw - curve.end().yaw), 0.0}, kNegligible);
-    return curve;
+    // The heading reached so far, as Curve::end() adds it up: the straight keeps it.
+    double yaw = from.yaw;
+    for (const CurveSegment& s : tidy) {
+        if (s.kind == SegmentKind::TurnInPlace) yaw += s.length;
+    }
+    tidy.append({SegmentKind::TurnInPlace, wrap_angle_fast(to.yaw - yaw), 0.0}, kNegligible);
+    return tidy;
 }
 
 }  // namespace gridnav::detail

@@ -57,6 +57,12 @@ void validate(const MotionModel& model);
 // (std::invalid_argument otherwise); the model is validated.
 Curve shortest_curve(const MotionModel& model, const Pose2& from, const Pose2& to);
 
+// curve_cost(model, shortest_curve(model, from, to)), bit for bit, without building a curve or
+// touching the heap: every word's segments are tidied and costed on the stack, in the same
+// arithmetic, and the least cost kept. The distance of the SE(2) planners and Hybrid A*'s heuristic.
+// Throws as shortest_curve does.
+double shortest_curve_cost(const MotionModel& model, const Pose2& from, const Pose2& to);
+
 // Every admissible word's curve from `from` to `to`, cheapest first (ties in the fixed order of the
 // words): Dubins at most 6 (one per word), Reeds-Shepp at most 44 (one per base formula and symmetry:
 // C|C|C and C|CC share a formula, so 44 evaluations cover the 48 words; the same curve can come from
