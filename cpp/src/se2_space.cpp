@@ -25,7 +25,9 @@ bool Se2InformedSampler::sample(std::mt19937_64& rng, double c_best, Pose2& out)
     return true;
 }
 
-double Se2Space::distance(const State& a, const State& b) const { return curve_cost(*model_, curve(a, b)); }
+// The planners' and Hybrid A*'s most frequent call: the cost alone, without building the curve
+// (bit for bit curve_cost(curve(a, b))).
+double Se2Space::distance(const State& a, const State& b) const { return shortest_curve_cost(*model_, a, b); }
 
 Se2Space::State Se2Space::steer(const State& from, const State& to, double d, double step) const {
     if (d <= step) return to;

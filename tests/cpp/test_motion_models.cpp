@@ -1,15 +1,20 @@
 // The motion models' exact steering (motion_model.hpp) against OMPL's independent Dubins and
 // Reeds-Shepp state spaces on thousands of seeded random pose pairs: every curve ends at its goal, the
 // optimum's length is OMPL's distance, and its poses are OMPL's interpolated states (where the optimum
-// is not unique, those of one of the optima; such ties are counted). Then the cost factors, truncation by cost, sampling, degenerate poses and the
-// validation of models.
+// is not unique, those of one of the optima; such ties are counted). Then the cost factors, truncation by cost, sampling, degenerate poses, the
+// curve-free cost of the cheapest curve (bit for bit the cheapest curve's cost) and the validation of
+// models.
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,8 +22,12 @@
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 
+#include "gridnav/free_cell_sampler.hpp"
+#include "gridnav/grid_geometry.hpp"
 #include "gridnav/motion_model.hpp"
+#include "gridnav/occupancy_grid.hpp"
 #include "gridnav/se2_curve.hpp"
+#include "gridnav/se2_space.hpp"
 
 using namespace gridnav;
 namespace ob = ompl::base;
@@ -53,6 +62,23 @@ std::vector<PosePair> random_pairs(std::uint64_t seed, int n, double r) {
         pairs.push_back({from, to});
     }
     return pairs;
+}
+
+// Goals where words meet their limits, around a start `o` at turning radius r: aligned ahead and
+// behind, within 1e-14 of aligned, within 1e-9 and 1e-6 of the start, half turns, on the start's
+// circles, concentric circles, circles 4 r apart (where C C C words begin) and just inside.
+std::vector<Pose2> degenerate_goals(const Pose2& o, double r) {
+    const double c = std::cos(o.yaw), s = std::sin(o.yaw);
+    auto at = [&](double ahead, double left, double turn) {
+        return Pose2{o.x + r * (ahead * c - left * s), o.y + r * (ahead * s + left * c), o.yaw + turn};
+    };
+    return {
+        at(5.0, 0.0, 0.0),           at(5.0, 1e-14, 1e-15),  at(5.0, -1e-14, -1e-15), at(1e-9, 0.0, 0.0),
+        at(-5.0, 0.0, 0.0),          at(-1e-6, 0.0, 0.0),    at(0.0, 2.0, kPi),       at(0.0, -2.0, kPi),
+        at(0.0, 0.0, kPi),           at(0.0, 0.0, 1e-13),    at(0.0, 0.0, -1e-13),    at(1.0, 1.0, 0.5 * kPi),
+        at(0.0, 4.0, 0.0),           at(0.0, 4.0 - 1e-13, 0.0), at(2.0, 0.0, kPi),    at(4.0, 0.0, 0.0),
+        at(std::sin(1.0), 1.0 - std::cos(1.0), 1.0),  // on the start's left circle
+    };
 }
 
 double scale_of(const Pose2& a, const Pose2& b, double r) {
@@ -230,14 +256,7 @@ TEST_CASE("degenerate poses: coincident, aligned, nearly aligned, behind, half t
         auto at = [&](double ahead, double left, double turn) {
             return Pose2{o.x + r * (ahead * c - left * s), o.y + r * (ahead * s + left * c), o.yaw + turn};
         };
-        const Pose2 goals[] = {
-            at(5.0, 0.0, 0.0),           at(5.0, 1e-14, 1e-15),  at(5.0, -1e-14, -1e-15), at(1e-9, 0.0, 0.0),
-            at(-5.0, 0.0, 0.0),          at(-1e-6, 0.0, 0.0),    at(0.0, 2.0, kPi),       at(0.0, -2.0, kPi),
-            at(0.0, 0.0, kPi),           at(0.0, 0.0, 1e-13),    at(0.0, 0.0, -1e-13),    at(1.0, 1.0, 0.5 * kPi),
-            at(0.0, 4.0, 0.0),           at(0.0, 4.0 - 1e-13, 0.0), at(2.0, 0.0, kPi),    at(4.0, 0.0, 0.0),
-            at(std::sin(1.0), 1.0 - std::cos(1.0), 1.0),  // on the start's left circle
-        };
-        for (const Pose2& g : goals) {
+        for (const Pose2& g : degenerate_goals(o, r)) {
             const double scale = scale_of(o, g, r);
             INFO("r " << r << ", goal (" << g.x << ", " << g.y << ", " << g.yaw << ")");
             for (const MotionModel& m : {d, rs}) {
@@ -290,6 +309,111 @@ TEST_CASE("curves are deterministic: the same call gives the same segments bit f
             }
         }
     }
+}
+
+namespace {
+
+bool same_bits(double a, double b) {
+    std::uint64_t x = 0, y = 0;
+    std::memcpy(&x, &a, sizeof a);
+    std::memcpy(&y, &b, sizeof b);
+    return x == y;
+}
+
+// Every model and cost factor the fast cost is compared under.
+std::vector<MotionModel> cost_models() {
+    return {dubins(0.25),          dubins(1.0),           dubins(40.0),
+            reeds_shepp(1.0),      reeds_shepp(3.7, 2.0), reeds_shepp(0.25, 1.0, 0.125),
+            reeds_shepp(40.0, 3.0, 40.0), reeds_shepp(1.0, 1.0, 5.0), point_turn(0.0),
+            point_turn(0.5),       point_turn(3.0)};
+}
+
+std::string label_of(const MotionModel& m) {
+    std::ostringstream out;
+    out << motion_kind_name(m.kind);
+    if (m.kind == MotionKind::PointTurn) out << " (rotation " << m.rotation_cost << ")";
+    else out << " (r " << m.turning_radius << ", reverse " << m.reverse_cost << ", gear " << m.gear_change_cost << ")";
+    return out.str();
+}
+
+// Nanoseconds per call of `cost` over `pairs`, the fastest of three rounds; `sink` keeps the calls.
+template <class Cost>
+double ns_per_call(const std::vector<PosePair>& pairs, Cost&& cost, double& sink) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int round = 0; round < 3; ++round) {
+        const auto t0 = std::chrono::steady_clock::now();
+        for (const PosePair& p : pairs) sink += cost(p.from, p.to);
+        const auto t1 = std::chrono::steady_clock::now();
+        best = std::min(best, std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(pairs.size()));
+    }
+    return best;
+}
+
+}  // namespace
+
+TEST_CASE("shortest_curve_cost is curve_cost of shortest_curve, bit for bit, on random and degenerate pairs") {
+    int compared = 0, zero = 0;
+    std::uint64_t seed = 2718;
+    for (const MotionModel& m : cost_models()) {
+        const double r = m.kind == MotionKind::PointTurn ? 1.0 : m.turning_radius;
+        std::vector<PosePair> pairs = random_pairs(seed++, 5000, r);
+        const int random_count = static_cast<int>(pairs.size());
+        // Degenerate pairs around a few starts, among them far from the origin (coordinates 1e6 turning
+        // radii) and with headings many turns away (wrapped through fmod).
+        for (const Pose2& o : {Pose2{3.0 * r, -2.0 * r, 0.4}, Pose2{0.0, 0.0, 0.0}, Pose2{-1e6 * r, 2e6 * r, -kPi},
+                               Pose2{r, r, 1e3}, Pose2{-7.0 * r, 0.5 * r, 0.5 * kPi}}) {
+            for (const Pose2& g : degenerate_goals(o, r)) pairs.push_back({o, g});
+            pairs.push_back({o, o});                                      // coincident
+            pairs.push_back({o, Pose2{o.x, o.y, o.yaw + 2.0 * kPi}});     // a full turn apart
+            pairs.push_back({o, Pose2{o.x + 1e-13 * r, o.y, o.yaw}});     // within the coincidence tolerance
+            pairs.push_back({o, Pose2{o.x, o.y, o.yaw + kPi}});           // a half turn on the spot
+            pairs.push_back({o, Pose2{o.x + 1e-3 * r, o.y - 1e-3 * r, o.yaw - 1e-3}});
+        }
+        INFO(label_of(m));
+        for (const PosePair& p : pairs) {
+            const double slow = curve_cost(m, shortest_curve(m, p.from, p.to));
+            const double fast = shortest_curve_cost(m, p.from, p.to);
+            INFO("from (" << p.from.x << ", " << p.from.y << ", " << p.from.yaw << ") to (" << p.to.x << ", " << p.to.y
+                          << ", " << p.to.yaw << "): curve " << slow << ", fast " << fast);
+            REQUIRE(same_bits(fast, slow));
+            ++compared;
+            if (fast == 0.0) ++zero;
+        }
+        CHECK(random_count == 5000);
+    }
+    MESSAGE("shortest_curve_cost: " << compared << " pairs over " << cost_models().size()
+                                    << " models, bit for bit; " << zero << " of them coincident (cost 0)");
+    CHECK(zero >= 3 * 5 * static_cast<int>(cost_models().size()));  // the coincident pairs were among them
+    // It validates as shortest_curve does.
+    CHECK_THROWS_AS(shortest_curve_cost(dubins(0.0), Pose2{}, Pose2{1, 1, 1}), std::invalid_argument);
+    CHECK_THROWS_AS(shortest_curve_cost(reeds_shepp(1.0, 0.5), Pose2{}, Pose2{1, 1, 1}), std::invalid_argument);
+    CHECK_THROWS_AS(shortest_curve_cost(point_turn(-1.0), Pose2{}, Pose2{1, 1, 1}), std::invalid_argument);
+    CHECK_THROWS_AS(shortest_curve_cost(dubins(1.0), Pose2{std::nan(""), 0, 0}, Pose2{}), std::invalid_argument);
+    CHECK_THROWS_AS(shortest_curve_cost(reeds_shepp(1.0), Pose2{}, Pose2{0, 0, std::numeric_limits<double>::infinity()}),
+                    std::invalid_argument);
+}
+
+TEST_CASE("Se2Space::distance is the cost of its curve, bit for bit") {
+    OccupancyGrid grid(GridGeometry(8, 8, 1.0, 0.0, 0.0));
+    const FreeCellSampler free_cells(grid);
+    for (const MotionModel& m : cost_models()) {
+        const Se2Space space(free_cells, m);
+        for (const PosePair& p : random_pairs(77, 300, 1.0)) {
+            REQUIRE(same_bits(space.distance(p.from, p.to), curve_cost(m, space.curve(p.from, p.to))));
+        }
+    }
+}
+
+TEST_CASE("shortest_curve_cost's time per call beside curve_cost of shortest_curve (printed, not asserted)") {
+    const std::vector<PosePair> pairs = random_pairs(31415, 5000, 1.0);
+    double sink = 0.0;
+    for (const MotionModel& m : {dubins(1.0), reeds_shepp(1.0), reeds_shepp(1.0, 2.0, 1.0), point_turn(0.5)}) {
+        const double curve_ns = ns_per_call(pairs, [&](const Pose2& a, const Pose2& b) { return curve_cost(m, shortest_curve(m, a, b)); }, sink);
+        const double fast_ns = ns_per_call(pairs, [&](const Pose2& a, const Pose2& b) { return shortest_curve_cost(m, a, b); }, sink);
+        MESSAGE(label_of(m) << ": curve_cost(shortest_curve) " << curve_ns << " ns, shortest_curve_cost " << fast_ns
+                            << " ns per call");
+    }
+    CHECK(std::isfinite(sink));
 }
 
 TEST_CASE("Reeds-Shepp with cost factors: between the unit-cost length and the unit-cost optimum's weighted cost") {
