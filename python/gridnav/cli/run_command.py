@@ -1,5 +1,7 @@
 """``gridnav run``: everything on the scenario: mapping, then planning with RRT, RRT*, RRT-Connect and
-Informed RRT*."""
+Informed RRT*; on the canonical scenario, also the canonical map with a car (Hybrid A*, the shipped
+``canonical-car`` scenario) into plan_car.png/.json. A scenario with a [robot] is planned for it with
+each of the pose planners."""
 
 from __future__ import annotations
 
@@ -7,7 +9,7 @@ import argparse
 
 from gridnav.cli.common import add_common, add_schema_options, option_name, say, scenario_from
 from gridnav.cli.scenario_steps import map_scenario, plan_scenario
-from gridnav.config import SAMPLING_PLANNERS, MappingConfig
+from gridnav.config import POSE_PLANNERS, SAMPLING_PLANNERS, MappingConfig, load_scenario
 from gridnav.sources.world import check_scenario
 
 RUN_OPTIONS = ("extra_pose",)
@@ -24,7 +26,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                        description="Map the scenario (see `gridnav map`), then plan its query with each planner: "
                                    "plan_rrt.png/.json, plan_rrt_star.png/.json, plan_rrt_star_convergence.png, "
                                    "plan_rrt_connect.png/.json, plan_informed_rrt_star.png/.json and "
-                                   "plan_informed_rrt_star_convergence.png.")
+                                   "plan_informed_rrt_star_convergence.png; on the canonical scenario also "
+                                   "plan_car.png/.json (the canonical map with a 20 x 10 car, Hybrid A*). A "
+                                   "scenario with a [robot] is planned for it with every pose planner.")
     add_common(p)
     add_schema_options(p, MappingConfig, RUN_OPTIONS)
     p.set_defaults(func=run)
@@ -38,9 +42,13 @@ def run(args: argparse.Namespace) -> int:
         say("plan: the scenario has no [planning] table: no planning")
         return 0
     code = 0
-    for planner in RUN_PLANNERS:
+    planners = RUN_PLANNERS if scenario.robot is None else POSE_PLANNERS
+    for planner in planners:
         stem = "plan_" + planner.replace("-", "_")
         with_planner = scenario.replaced_in("planning", "command line", option_name, planner=planner)
         result = plan_scenario(with_planner, args.out, stem, mapping.grid.log_odds)
+        code = code or (0 if result.result.solved else 1)
+    if args.scenario is None:
+        result = plan_scenario(load_scenario("canonical-car"), args.out, "plan_car")
         code = code or (0 if result.result.solved else 1)
     return code

@@ -211,20 +211,20 @@ def run_figure(run: PlanningRun, outlines: np.ndarray | None = None) -> Figure:
     info = planner_info(s.planner)
     metric = length_unit(run) == "m"
     no_tree = np.zeros((0, 2)), np.zeros(0, dtype=np.int64)
-    nodes, parents = no_tree if r.tree is None else (r.tree.nodes, r.tree.parents)
+    nodes, parents = no_tree if r.tree is None else (r.tree.nodes[:, :2], r.tree.parents)
     # The picture is the grid as it is stored, in its own frame: so are the tree and the path; the
     # query is brought there from a turned map's world frame.
     turned = isinstance(run, MapPlanningRun) and run.pose.turned
-    start, goal = (run.in_grid(s.start), run.in_grid(s.goal)) if turned else (s.start, s.goal)
+    start, goal = (run.in_grid(s.start[:2]), run.in_grid(s.goal[:2])) if turned else (s.start[:2], s.goal[:2])
     fig = plan_figure(
         run.occupied, run.geometry, nodes, parents, r.path, start, goal,
         s.goal_radius if info.uses("goal_radius") else 0.0, plan_title(run),
         inflated=run.inflated if s.robot_radius > 0 else None, outlines=outlines, log_odds=run.log_odds,
         y_up=metric, unit="m" if metric else "",
-        goal_nodes=None if r.goal_tree is None else r.goal_tree.nodes,
+        goal_nodes=None if r.goal_tree is None else r.goal_tree.nodes[:, :2],
         goal_parents=None if r.goal_tree is None else r.goal_tree.parents,
         path_before_shortcut=None if r.shortcut is None else r.shortcut.path_before,
-        corners=not info.samples,
+        corners=not info.samples and r.poses is None,
         path_name="exact shortest path" if not info.samples and not s.shortcut else "path")
     if turned:
         ax = fig.axes[0]
