@@ -21,6 +21,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // ends (1 + (sqrt 2 - 1) tan 22.5 deg over 1 / cos 22.5 deg): dividing by it makes the grid's
 // distances lower bounds of the plane's.
 constexpr double kOctileOverEuclid = 1.0823922002923940;
+// Turning radii by which the cheapest Dubins or Reeds-Shepp curve may exceed the straight distance
+// between its ends, at most: 4 pi covers two full turns, more than either model's curves need.
+constexpr double kTurnsSlack = 4.0 * kPi;
 
 struct Node {
     Pose2 pose;
@@ -70,8 +73,10 @@ class HybridAStarSearch {
 public:
     HybridAStarSearch(const PoseProblem& p, PlannerResult& r)
         : p_(p), r_(r), model_(p.space.model()), grid_(p.space.grid()),
-          geometry_(grid_.geometry()), field_(goal_distance_field(grid_, p.goal.state)) {
+          geometry_(grid_.geometry()), field_(goal_distance_field(grid_, p.goal.state)),
+          closed_(static_cast<std::size_t>(geometry_.cell_count()) * kHybridHeadingBins, false) {
         make_primitives();
+        best_g_.reserve(1 << 16);
     }
 
     void run() {
@@ -92,8 +97,8 @@ public:
             const Entry e = open_.top();
             open_.pop();
             const Node node = nodes_[e.index];
-            if (closed_.count(e.bin) != 0 || node.g > best_g_[e.bin]) continue;  // a stale entry
-            closed_[e.bin] = 1;
+            if (closed_[static_cast<std::size_t>(e.bin)] || node.g > best_g_[e.bin]) continue;  // a stale entry
+            closed_[static_cast<std::size_t>(e.bin)] = true;
             ++expansions;
             expanded_.push_back(node.pose);
             if (node.pose == goal) {
@@ -168,6 +173,13 @@ private:
         const Cell c = geometry_.world_to_cell(p.x, p.y);
         const double planar = field_[static_cast<std::size_t>(geometry_.linear_index(c))];
         if (!std::isfinite(planar)) return kInf;
+        // Far from the goal the plane's distance is the larger: the curve's cost exceeds the straight
+        // distance by at most a few turns (kTurnsSlack turning radii, generous for Dubins and
+        // Reeds-Shepp), so it is computed only where it could matter.
+        if (model_.kind != MotionKind::PointTurn) {
+            const double straight = std::hypot(p.x - p_.goal.state.x, p.y - p_.goal.state.y);
+            if (planar > straight + kTurnsSlack * model_.turning_radius) return planar;
+        }
         return std::max(planar, p_.space.distance(p, p_.goal.state));
     }
 
@@ -176,7 +188,7 @@ private:
         const double h = heuristic(node.pose);
         if (!std::isfinite(h)) return;
         const long long b = bin_of(node.pose);
-        if (closed_.count(b) != 0) return;
+        if (closed_[static_cast<std::size_t>(b)]) return;
         auto it = best_g_.find(b);
         if (it != best_g_.end() && it->second <= node.g) return;
         best_g_[b] = node.g;
@@ -253,12 +265,12 @@ private:
     const OccupancyGrid& grid_;
     const GridGeometry& geometry_;
     std::vector<double> field_;
+    std::vector<bool> closed_;  // one bit a bin: cells x headings
     std::vector<CurveSegment> primitives_;
     std::vector<Node> nodes_;
     std::vector<Pose2> expanded_;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
     std::unordered_map<long long, double> best_g_;
-    std::unordered_map<long long, char> closed_;
     long long order_ = 0;
 };
 
