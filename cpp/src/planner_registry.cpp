@@ -47,7 +47,7 @@ const std::vector<PlannerInfo>& registry() {
          "the exact shortest path of straight segments (A* on the visibility graph of the obstacles' corners)",
          &any_angle_plan, nullptr},
         {PlannerType::HybridAStar, "hybrid-a-star", {"hybrid-astar", "hybridastar", "hybrid-a*"}, "Hybrid A*",
-         PlannerKind::LatticeSearch, false, {"max_iterations", "time_limit"},
+         PlannerKind::LatticeSearch, false, {"max_iterations", "time_limit", "shortcut"},
          "Hybrid A* (Dolgov et al. 2008): A* over (x, y, heading) cells with the robot's arcs, ended by the exact "
          "curve to the goal; deterministic, for a robot with a heading",
          nullptr, &hybrid_a_star},

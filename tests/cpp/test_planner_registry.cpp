@@ -27,7 +27,7 @@ const std::set<std::string> kOptionNames = {"nearest",      "step",         "goa
 
 TEST_CASE("the registry: every planner once, in enumerator order, with names that parse back") {
     const std::vector<PlannerInfo>& planners = planner_registry();
-    REQUIRE(planners.size() == 5);
+    REQUIRE(planners.size() == 6);
     std::set<std::string> names;
     for (std::size_t i = 0; i < planners.size(); ++i) {
         const PlannerInfo& p = planners[i];
@@ -37,11 +37,14 @@ TEST_CASE("the registry: every planner once, in enumerator order, with names tha
         CHECK(planner_type_from_name(p.name) == p.type);
         for (const std::string& alias : p.aliases) CHECK(planner_type_from_name(alias) == p.type);
         CHECK(names.insert(p.name).second);
-        CHECK(static_cast<bool>(p.run));
+        CHECK((p.run || p.run_poses));
+        // Hybrid A* plans poses only, the any-angle search a point only, the RRT family both.
+        CHECK(static_cast<bool>(p.run) == (p.type != PlannerType::HybridAStar));
+        CHECK(static_cast<bool>(p.run_poses) == (p.type != PlannerType::AnyAngle));
         CHECK(std::string(p.title).size() > 0);
         for (const std::string& option : p.options) CHECK(kOptionNames.count(option) == 1);
-        // Every planner may inflate, shortcut and seed (the shortcut's draws).
-        CHECK(uses_option(p.type, "robot_radius"));
+        // Every planner shortcuts; every point planner may inflate (a footprint is the robot's shape).
+        CHECK(uses_option(p.type, "robot_radius") == static_cast<bool>(p.run));
         CHECK(uses_option(p.type, "shortcut"));
         // The neighbourhood constant belongs to the anytime single-tree planners alone.
         CHECK(uses_option(p.type, "gamma") == (p.anytime && p.kind == PlannerKind::SingleTree));
@@ -50,7 +53,8 @@ TEST_CASE("the registry: every planner once, in enumerator order, with names tha
     }
     CHECK(planner_type_from_name("RRT_Star") == PlannerType::RrtStar);
     CHECK_THROWS_WITH_AS(planner_type_from_name("prm"),
-                         "planner must be 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or 'any-angle', got 'prm'",
+                         "planner must be 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star', 'any-angle' or "
+                         "'hybrid-a-star', got 'prm'",
                          std::invalid_argument);
 }
 
@@ -58,6 +62,7 @@ TEST_CASE("a result holds the parts of its planner's kind, and nothing else") {
     const OccupancyGrid world = test::canonical_world();
     for (const PlannerInfo& p : planner_registry()) {
         CAPTURE(p.name);
+        if (!p.run) continue;  // a pose planner: tests/cpp/test_pose_planners.cpp
         PlannerOptions o = test::options(p.type, 2, 1500);
         const PlannerResult plain = plan(world, kStart, kGoal, o);
         REQUIRE(plain.status == PlannerStatus::Solved);

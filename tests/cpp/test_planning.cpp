@@ -223,7 +223,7 @@ TEST_CASE("validate names the option as Python spells it and the value as %g doe
 
 TEST_CASE("one name table per option: parsing, naming and the list of canonical names agree") {
     CHECK(planner_type_names() ==
-          std::vector<std::string>{"rrt", "rrt-star", "rrt-connect", "informed-rrt-star", "any-angle"});
+          std::vector<std::string>{"rrt", "rrt-star", "rrt-connect", "informed-rrt-star", "any-angle", "hybrid-a-star"});
     CHECK(nearest_neighbors_names() == std::vector<std::string>{"gnat", "sqrt-approx", "linear"});
     for (const std::string& name : planner_type_names()) CHECK(planner_type_name(planner_type_from_name(name)) == name);
     for (const std::string& name : nearest_neighbors_names()) {
@@ -235,7 +235,7 @@ TEST_CASE("one name table per option: parsing, naming and the list of canonical 
     CHECK(planner_type_from_name("informed-rrt*") == PlannerType::InformedRrtStar);
     CHECK(planner_type_from_name("any_angle") == PlannerType::AnyAngle);
     CHECK_THROWS_WITH_AS(planner_type_from_name("prm"),
-                         "planner must be 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or 'any-angle', got 'prm'",
+                         "planner must be 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star', 'any-angle' or 'hybrid-a-star', got 'prm'",
                          std::invalid_argument);
     CHECK_THROWS_WITH_AS(nearest_neighbors_from_name("kd"), "nearest must be 'gnat', 'sqrt-approx' or 'linear', got 'kd'",
                          std::invalid_argument);
