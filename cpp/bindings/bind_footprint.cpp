@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -160,6 +161,31 @@ void bind_footprint(py::module_& m) {
         .def_property_readonly("circle_radius", &Footprint::circle_radius, "A circle's radius; 0 for the other shapes.")
         .def_property_readonly("circle_margin", &Footprint::circle_margin,
                                "How far a circle's polygon reaches beyond the circle at most; 0 for the other shapes.")
+        .def("placed",
+             [](const Footprint& f, py::handle poses) {
+                 constexpr const char* fn = "Footprint.placed";
+                 CArray<double> p = numeric_array<double>(poses, fn, "poses");
+                 check_shape(p, {-1, 3}, fn, "poses");
+                 check_finite(p, fn, "poses");
+                 const auto n = static_cast<std::size_t>(p.shape(0));
+                 std::vector<Pose2> at(n);
+                 const double* in = p.data();
+                 for (std::size_t i = 0; i < n; ++i) at[i] = Pose2{in[3 * i], in[3 * i + 1], in[3 * i + 2]};
+                 Points2 points;
+                 {
+                     py::gil_scoped_release release;
+                     points = f.placed(at);
+                 }
+                 const auto k = static_cast<py::ssize_t>(f.vertices().size());
+                 py::array_t<double> out({static_cast<py::ssize_t>(n), k, static_cast<py::ssize_t>(2)});
+                 std::copy(points.data(), points.data() + points.size(), out.mutable_data());
+                 return out;
+             },
+             py::arg("poses"),
+             "The outline at each pose: poses (N, 3) finite (x, y, yaw; yaw in radians from +x toward +y) ->\n"
+             "float64 (N, K, 2), pose i's K vertices counter-clockwise in world units, rotated by the yaw and\n"
+             "moved to (x, y) as the collision check places them. Raises ValueError for a bad pose or more\n"
+             "points than the memory limit. Releases the GIL.")
         .def("__repr__", [](const Footprint& f) { return "Footprint." + f.describe(); }, "Footprint.rectangle(...), ...");
 
     py::class_<FootprintChecker>(

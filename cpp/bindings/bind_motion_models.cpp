@@ -1,10 +1,12 @@
 // Bindings of the motion models and their curves (motion_model.hpp, se2_curve.hpp): MotionModel,
 // Curve, shortest_curve, candidate_curves and the batch curve_costs. Poses are (x, y, yaw) with yaw in
 // radians, counter-clockwise in the grid's coordinates; the checks of values are the core's validate().
+// tree_curve_points samples a whole tree's edges in one call.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -13,6 +15,7 @@
 #include "bindings.hpp"
 #include "gridnav/motion_model.hpp"
 #include "gridnav/se2_curve.hpp"
+#include "gridnav/types.hpp"
 
 namespace gridnav::bindings {
 
@@ -253,6 +256,38 @@ void bind_motion_models(py::module_& m) {
         py::arg("model"), py::arg("starts"), py::arg("goals"),
         "The cost of the shortest curve from each start to its goal: starts and goals (N, 3) arrays of finite\n"
         "(x, y, yaw); returns (N,) float64. Releases the GIL.");
+    m.def(
+        "tree_curve_points",
+        [](const MotionModel& model, py::handle nodes, py::handle parents, py::handle spacing, bool child_to_parent) {
+            constexpr const char* fn = "tree_curve_points";
+            CArray<double> a = numeric_array<double>(nodes, fn, "nodes");
+            CArray<long long> p = integer_array<long long>(parents, fn, "parents");
+            check_shape(a, {-1, 3}, fn, "nodes");
+            check_shape(p, {a.shape(0)}, fn, "parents");
+            check_finite(a, fn, "nodes");
+            const double step = real_number(spacing, fn, "spacing");
+            const auto n = static_cast<std::size_t>(a.shape(0));
+            std::vector<Pose2> poses(n);
+            const double* pa = a.data();
+            for (std::size_t i = 0; i < n; ++i) poses[i] = Pose2{pa[3 * i], pa[3 * i + 1], pa[3 * i + 2]};
+            const std::vector<long long> up(p.data(), p.data() + n);
+            Points2 points;
+            {
+                py::gil_scoped_release release;
+                points = tree_curve_points(model, poses, up, step, child_to_parent);
+            }
+            py::array_t<double> out({static_cast<py::ssize_t>(points.rows()), static_cast<py::ssize_t>(2)});
+            std::copy(points.data(), points.data() + points.size(), out.mutable_data());
+            return out;
+        },
+        py::arg("model"), py::arg("nodes"), py::arg("parents"), py::arg("spacing"), py::arg("child_to_parent") = false,
+        "The edges of a search tree as `model` drives them, for a picture: nodes (N, 3) finite (x, y, yaw),\n"
+        "parents (N,) integers (-1 for a root, else another vertex's index). For each vertex with a parent,\n"
+        "in order, the positions along the model's cheapest curve from its parent to it (child_to_parent:\n"
+        "from it to its parent, as RRT-Connect's goal tree drives them), at most `spacing` (> 0) apart as\n"
+        "Curve.sample gives them, a row of NaN between two edges: float64 (M, 2), one polyline whose NaN\n"
+        "rows split it into the edges; (0, 2) when no vertex has a parent. Raises ValueError naming the\n"
+        "argument (a bad parent index, spacing, or more points than the memory limit). Releases the GIL.");
 }
 
 }  // namespace gridnav::bindings

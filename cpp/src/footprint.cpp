@@ -5,7 +5,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "gridnav/convex_polygon.hpp"
 #include "gridnav/grid_geometry.hpp"
+#include "gridnav/memory_budget.hpp"
 
 namespace gridnav {
 
@@ -112,6 +114,29 @@ Footprint Footprint::polygon(std::vector<Vector2> v) {
     }
     if (right >= 0) std::reverse(v.begin(), v.end());
     return Footprint(std::move(v), "polygon(" + std::to_string(n) + " vertices)");
+}
+
+Points2 Footprint::placed(const std::vector<Pose2>& poses) const {
+    constexpr const char* fn = "Footprint.placed";
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        const Pose2& p = poses[i];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) {
+            throw std::invalid_argument(std::string(fn) + ": poses[" + std::to_string(i) + "] must be finite, got (" +
+                                        format_number(p.x) + ", " + format_number(p.y) + ", " + format_number(p.yaw) + ")");
+        }
+    }
+    const std::size_t k = vertices_.size();
+    require_memory(static_cast<double>(poses.size()) * static_cast<double>(k) * 2.0 * sizeof(double),
+                   "the outlines at " + std::to_string(poses.size()) + " poses", fn);
+    Points2 out(static_cast<Eigen::Index>(poses.size() * k), 2);
+    std::vector<Vector2> outline;
+    outline.reserve(k);
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        outline.clear();
+        place_footprint(*this, poses[i], outline);
+        for (std::size_t j = 0; j < k; ++j) out.row(static_cast<Eigen::Index>(i * k + j)) = outline[j].transpose();
+    }
+    return out;
 }
 
 }  // namespace gridnav

@@ -97,10 +97,15 @@ double Curve::length() const {
     return total;
 }
 
-std::vector<CurvePoint> sample_curve(const Curve& curve, double spacing) {
-    if (!(spacing > 0.0)) throw std::invalid_argument("sample_curve: spacing must be > 0, got " + format_number(spacing));
+double sample_count(const Curve& curve, double spacing) {
     double count = 1.0;
     for (const CurveSegment& s : curve.segments) count += pieces_of(s, spacing);
+    return count;
+}
+
+std::vector<CurvePoint> sample_curve(const Curve& curve, double spacing) {
+    if (!(spacing > 0.0)) throw std::invalid_argument("sample_curve: spacing must be > 0, got " + format_number(spacing));
+    const double count = sample_count(curve, spacing);
     if (!(count <= kMaxSamples)) {
         throw std::invalid_argument("sample_curve: spacing " + format_number(spacing) + " would give " + format_number(count) +
                                     " poses along a curve of length " + format_number(curve.length()) + ", more than " +

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gridnav/se2_curve.hpp"
 #include "gridnav/types.hpp"
 
 namespace gridnav {
@@ -44,6 +45,12 @@ public:
     double circle_margin() const { return circle_margin_; }
     // "circle(radius=0.3, sides=32)", "rectangle(length=..., width=..., rear_overhang=...)", "polygon(5 vertices)".
     const std::string& describe() const { return description_; }
+    // The outline at each of `poses`, for pictures: poses.size() * K points (K = vertices().size()),
+    // pose i's at rows [i K, (i + 1) K), counter-clockwise, each vertex rotated by the yaw and then
+    // moved to (x, y) as the collision check places it (convex_polygon.hpp). Throws
+    // std::invalid_argument naming the first pose that is not finite, or when the points would exceed
+    // the memory limit (memory_budget.hpp).
+    Points2 placed(const std::vector<Pose2>& poses) const;
 
 private:
     Footprint(std::vector<Vector2> ccw_vertices, std::string description);

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "gridnav/se2_curve.hpp"
+#include "gridnav/types.hpp"
 
 namespace gridnav {
 
@@ -84,5 +85,19 @@ int direction_changes(const Curve& curve);
 // is 1 (a curve driven backwards from b to a swaps forward and reverse); for PointTurn when
 // rotation_cost is 0 (the turns differ when the robot faces the other way).
 bool symmetric(const MotionModel& model);
+
+// The edges of a search tree as the robot drives them, for a picture: for every vertex i with a parent
+// (parents[i] >= 0), in the order of the vertices, the positions sample_curve(c, spacing) gives along
+// c = shortest_curve(model, nodes[parents[i]], nodes[i]) (with child_to_parent, c from nodes[i] to its
+// parent, as RRT-Connect's goal tree drives its edges), one row of NaN between two edges: one polyline
+// that a plotting library draws as separate pieces. Empty when no vertex has a parent. That curve is
+// the edge the sampling planners checked and charged (se2_validity.hpp: a motion is the cheapest
+// curve from one pose to the other); Hybrid A*'s edges are its primitives, which are the cheapest
+// curves between their ends while an arc turns less than a quarter turn. Throws std::invalid_argument
+// when nodes and parents differ in length, a parent is not -1 or another vertex's index, a node is not
+// finite, spacing is not > 0, one edge would need more than sample_curve's poses or the whole
+// polyline more than the memory limit (memory_budget.hpp).
+Points2 tree_curve_points(const MotionModel& model, const std::vector<Pose2>& nodes, const std::vector<long long>& parents,
+                          double spacing, bool child_to_parent);
 
 }  // namespace gridnav

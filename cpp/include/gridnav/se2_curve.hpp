@@ -75,6 +75,10 @@ struct CurvePoint {
 // than 10^7 poses.
 std::vector<CurvePoint> sample_curve(const Curve& curve, double spacing);
 
+// The number of poses sample_curve(curve, spacing) gives, `spacing` > 0 (without its limit), as a
+// double so that it cannot overflow: for a caller that sizes a buffer for many curves.
+double sample_count(const Curve& curve, double spacing);
+
 // Whether two poses are the same up to `tolerance` in position and heading (the heading compared
 // modulo 2 pi).
 bool same_pose(const Pose2& a, const Pose2& b, double tolerance);
