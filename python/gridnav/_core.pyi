@@ -6,7 +6,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'Curve', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MotionModel', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'Planner', 'PlannerResult', 'ScanInserter', 'SearchTree', 'SensorModel', 'ShortcutReport', 'any_angle_optimum', 'candidate_curves', 'cast_ray', 'curve_costs', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'library_versions', 'log_odds_to_probability', 'memory_limit', 'physical_memory', 'planner_defaults', 'planner_registry', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'require_memory', 'segment_is_free', 'set_memory_limit', 'shortest_curve']
+__all__: list[str] = ['AnyAngleOptimum', 'BeamFan', 'Curve', 'Footprint', 'FootprintChecker', 'GridGeometry', 'INSERT_MODES', 'InsertStats', 'LogOddsGrid', 'MotionModel', 'MovingAIQuery', 'NEAREST_NEIGHBORS', 'OccupancyGrid', 'PLANNERS', 'Planner', 'PlannerResult', 'PosePath', 'PosePlanner', 'ScanInserter', 'SearchTree', 'SensorModel', 'ShortcutReport', 'any_angle_optimum', 'candidate_curves', 'cast_ray', 'curve_costs', 'default_rrt_star_gamma', 'direction_from_degrees', 'distance_transform', 'inflate_obstacles', 'insert_endpoint_scans', 'insert_scan', 'insert_scan_endpoints', 'insert_scans', 'library_versions', 'log_odds_to_probability', 'memory_limit', 'physical_memory', 'planner_defaults', 'planner_registry', 'probability_to_log_odds', 'read_movingai_map', 'read_movingai_scenario', 'require_memory', 'segment_is_free', 'set_memory_limit', 'shortest_curve', 'tree_curve_points']
 class GridGeometry:
     """
     Size, resolution and placement of a grid. Cell (ix, iy) covers
@@ -390,6 +390,61 @@ class ShortcutReport:
         """
         Seconds the shortcut took; included in elapsed_s.
         """
+class PosePath:
+    """
+    The path of a robot with a heading as it drives it (fresh copies on every access). The
+    segments rebuild it exactly from `start`: a kind ('left', 'straight', 'right',
+    'turn-in-place'), a signed length (< 0: in reverse; the signed angle in radians for a
+    turn in place) and the turning radius (0 unless an arc), as se2_curve.hpp defines them.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def direction_changes(self) -> int:
+        """
+        Changes between forward and reverse.
+        """
+    @property
+    def directions(self) -> numpy.typing.NDArray[numpy.int8]:
+        """
+        int8 (N,): the direction driven at each pose: 1 forward, -1 in reverse, 0 turning in place.
+        """
+    @property
+    def kinds(self) -> tuple:
+        """
+        tuple of str (K,): each segment's kind.
+        """
+    @property
+    def lengths(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (K,): each segment's signed length (radians for a turn in place).
+        """
+    @property
+    def poses(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (N, 3): poses along the path, at most `spacing` apart, every segment's end
+        included; the first is the start and the last exactly the goal.
+        """
+    @property
+    def radii(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        float64 (K,): each segment's turning radius (0 unless an arc).
+        """
+    @property
+    def spacing(self) -> float:
+        """
+        The poses' spacing at most (world units; radians in a turn in place).
+        """
+    @property
+    def start(self) -> tuple[float, float, float]:
+        """
+        (x, y, yaw) the path starts at.
+        """
+    @property
+    def travelled(self) -> float:
+        """
+        The distance the reference point drives.
+        """
 class PlannerResult:
     """
     What one planning call found: a core every planner fills, and the parts that apply
@@ -407,6 +462,11 @@ class PlannerResult:
     def elapsed_s(self) -> float:
         """
         Seconds the whole call took, the shortcut included.
+        """
+    @property
+    def expanded(self) -> numpy.typing.NDArray[numpy.float64] | None:
+        """
+        float64 (N, 3): the poses Hybrid A* expanded, in order; None for the other planners.
         """
     @property
     def first_solution_iteration(self) -> int:
@@ -438,6 +498,12 @@ class PlannerResult:
     def path_length(self) -> float:
         """
         Sum of the path's segment lengths (world units); nan unless solved.
+        """
+    @property
+    def poses(self) -> PosePath | None:
+        """
+        PosePath (the path as the robot drives it: exact segments and sampled poses) for a robot
+        with a heading (PosePlanner) when solved; None otherwise.
         """
     @property
     def setup_s(self) -> float:
@@ -587,6 +653,49 @@ class Planner:
         """
         The wall-clock budget in seconds.
         """
+class PosePlanner:
+    """
+    A planner of the registry for a robot with a heading: its footprint (Footprint) and motion model
+    (MotionModel) on an OccupancyGrid. RRT, RRT*, Informed RRT* and RRT-Connect on the poses, steering
+    along the model's exact cheapest curves, and Hybrid A*; every motion certified collision-free for
+    the footprint by FootprintChecker (check_tolerance: its bound along arcs, world units, > 0).
+    """
+    def __init__(self, grid: OccupancyGrid, footprint: ..., motion: ..., *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.Any, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, seed: typing.Any, check_tolerance: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        The options are the point planner's (Planner) but robot_radius and shortcut; the distance and
+        the step are the cost of the model's curves (their length without cost factors).
+        """
+    def plan(self, start: typing.Any, goal: typing.Any) -> PlannerResult:
+        """
+        Plan from start to goal, each (x, y, yaw): yaw in radians, counter-clockwise in the grid's
+        coordinates. Raises ValueError for a pose that is non-finite, outside the map, or where the
+        footprint overlaps an occupied cell.
+        """
+    @property
+    def check_tolerance(self) -> float:
+        """
+        The footprint check's bound along arcs (world units).
+        """
+    @property
+    def keep_running(self) -> bool:
+        """
+        Whether sampling goes on after the first solution (None resolved to the planner's choice).
+        """
+    @property
+    def planner(self) -> str:
+        """
+        The planner's canonical name.
+        """
+    @property
+    def seed(self) -> int:
+        """
+        The generator's seed.
+        """
+    @property
+    def setup_s(self) -> float:
+        """
+        Seconds the construction took.
+        """
 class AnyAngleOptimum:
     """
     The shortest path of straight segments that segment_is_free accepts, from
@@ -613,6 +722,139 @@ class AnyAngleOptimum:
     def segment_checks(self) -> int:
         """
         The exact segment checks A* needed.
+        """
+class Footprint:
+    """
+    A robot's shape in its own frame (x forward, y left, the reference point at the origin): a
+    convex polygon. A circle is its circumscribed regular polygon.
+    """
+    @staticmethod
+    def circle(radius: typing.Any, sides: typing.Any = 32) -> Footprint:
+        """
+        A disc of radius (world units, > 0) about the reference point, as the regular polygon of `sides`
+        (3..1024) sides circumscribed about it: it reaches at most radius * (1 / cos(pi / sides) - 1)
+        beyond the disc (0.48 % of the radius at the default 32). Raises ValueError for a bad value.
+        """
+    @staticmethod
+    def polygon(vertices: typing.Any) -> Footprint:
+        """
+        A convex polygon from its vertices (K, 2) in order, counter-clockwise or clockwise (stored
+        counter-clockwise). Raises ValueError, saying why, for fewer than 3 vertices, a non-finite value,
+        repeated or collinear consecutive vertices, or a polygon that is not convex or not simple.
+        """
+    @staticmethod
+    def rectangle(length: typing.Any, width: typing.Any, rear_overhang: typing.Any = None) -> Footprint:
+        """
+        A rectangle `length` along x and `width` along y (world units, > 0), centred on the x axis, its rear
+        edge `rear_overhang` (0..length) behind the reference point; None: length / 2, the reference point
+        at its centre. Raises ValueError for a bad value.
+        """
+    def __repr__(self) -> str:
+        """
+        Footprint.rectangle(...), ...
+        """
+    def placed(self, poses: typing.Any) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The outline at each pose: poses (N, 3) finite (x, y, yaw; yaw in radians from +x toward +y) ->
+        float64 (N, K, 2), pose i's K vertices counter-clockwise in world units, rotated by the yaw and
+        moved to (x, y) as the collision check places them. Raises ValueError for a bad pose or more
+        points than the memory limit. Releases the GIL.
+        """
+    @property
+    def circle_margin(self) -> float:
+        """
+        How far a circle's polygon reaches beyond the circle at most; 0 for the other shapes.
+        """
+    @property
+    def circle_radius(self) -> float:
+        """
+        A circle's radius; 0 for the other shapes.
+        """
+    @property
+    def reach(self) -> float:
+        """
+        The largest distance of a point of the footprint (of its polygon) from the reference point.
+        """
+    @property
+    def vertices(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        A new float64 array (K, 2): the vertices, counter-clockwise, in the robot's frame.
+        """
+class FootprintChecker:
+    """
+    The certified collision check of a footprint on an OccupancyGrid: never optimistic. A pose and a
+    straight motion are tested exactly; an arc or a turn in place on pieces that contain its swept area and
+    reach at most sqrt(2) * tolerance beyond the hull of each piece's two end copies (docs/footprint-check.md).
+    Closed sets: touching an occupied cell or the map's border is a collision; outside the map is occupied.
+    The grid is read once, at construction. Any number of threads may use one checker at once.
+    """
+    def __init__(self, grid: OccupancyGrid, footprint: Footprint, tolerance: typing.Any) -> None:
+        """
+        grid: an OccupancyGrid (read now; later changes are not seen). tolerance: how far (world units, > 0)
+        the region tested for a piece of an arc or a turn in place may bulge beyond the hull of the footprint
+        at the piece's ends. Raises ValueError for a bad tolerance or a grid beyond the memory limit.
+        """
+    def curve_check(self, start: typing.Any, kinds: typing.Any, lengths: typing.Any, radii: typing.Any) -> dict:
+        """
+        curve_free and what it cost: {'free': bool, 'polygons': convex polygons tested, 'rows': cell rows
+        looked up}. start: (x, y, yaw), yaw in radians from +x toward +y. kinds: a sequence of K names ('left', 'straight',
+        'right', 'turn-in-place'); lengths (K,): signed distances (angles for 'turn-in-place'); radii (K,): the
+        turning radius of each arc (> 0), unused for the other kinds. The segments follow each other from start.
+        Raises ValueError naming the argument and index for a bad value, TypeError for a kind that is not a string.
+        """
+    def curve_free(self, start: typing.Any, kinds: typing.Any, lengths: typing.Any, radii: typing.Any) -> bool:
+        """
+        True when the footprint driven along the whole curve meets no occupied cell (stops at the
+        first collision); a curve of no segment is its start pose. Releases the GIL.
+        start: (x, y, yaw), yaw in radians from +x toward +y. kinds: a sequence of K names ('left', 'straight',
+        'right', 'turn-in-place'); lengths (K,): signed distances (angles for 'turn-in-place'); radii (K,): the
+        turning radius of each arc (> 0), unused for the other kinds. The segments follow each other from start.
+        Raises ValueError naming the argument and index for a bad value, TypeError for a kind that is not a string.
+        """
+    def pieces(self, kind: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict:
+        """
+        How an arc or a turn in place is checked: {'pieces': n, 'piece_turn': rad, 'growth': world units
+        <= tolerance}; one piece of growth 0 for a straight segment. kind: 'left', 'straight', 'right' or 'turn-in-place'. length: the signed distance the reference point
+        travels (> 0 forward, < 0 in reverse), or for 'turn-in-place' the signed angle turned (rad, + = counter-
+        clockwise). radius: the turning radius of 'left' and 'right' (> 0), unused otherwise.
+        """
+    def pose_free(self, pose: typing.Any) -> bool:
+        """
+        pose: (x, y, yaw), yaw in radians from +x toward +y. Exact: True when the footprint placed there
+        meets no occupied cell (touching counts) and stays inside the map. Raises ValueError for a non-finite pose.
+        """
+    def poses_free(self, poses: typing.Any) -> numpy.typing.NDArray[numpy.bool]:
+        """
+        poses (N, 3) float (x, y, yaw) -> (N,) bool: pose_free of each. Releases the GIL.
+        """
+    def segment_free(self, start: typing.Any, kind: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> bool:
+        """
+        True when the footprint driven along one segment from start, (x, y, yaw), meets no occupied
+        cell. kind: 'left', 'straight', 'right' or 'turn-in-place'. length: the signed distance the reference point
+        travels (> 0 forward, < 0 in reverse), or for 'turn-in-place' the signed angle turned (rad, + = counter-
+        clockwise). radius: the turning radius of 'left' and 'right' (> 0), unused otherwise.
+        """
+    def segment_polygons(self, start: typing.Any, kind: typing.Any, length: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> list:
+        """
+        The convex polygons segment_free tests, in order: a list of float64 arrays (M, 2), counter-
+        clockwise, world units. kind: 'left', 'straight', 'right' or 'turn-in-place'. length: the signed distance the reference point
+        travels (> 0 forward, < 0 in reverse), or for 'turn-in-place' the signed angle turned (rad, + = counter-
+        clockwise). radius: the turning radius of 'left' and 'right' (> 0), unused otherwise.
+        """
+    @property
+    def footprint(self) -> Footprint:
+        """
+        The Footprint checked.
+        """
+    @property
+    def geometry(self) -> GridGeometry:
+        """
+        The GridGeometry of the grid read.
+        """
+    @property
+    def tolerance(self) -> float:
+        """
+        The tolerance of arcs and turns (world units).
         """
 class MotionModel:
     """
@@ -868,8 +1110,9 @@ def planner_defaults() -> dict:
     """
 def planner_registry() -> tuple:
     """
-    The planners, in order: one dict each with name, aliases, title, kind ('single-tree', 'two-trees' or
-    'exact-search'), anytime (improves its path while it runs: keep_running's default), options (the
+    The planners, in order: one dict each with name, aliases, title, kind ('single-tree', 'two-trees',
+    'exact-search' or 'lattice-search'), point and poses (whether it plans for a point robot, and for a
+    robot with a heading), anytime (improves its path while it runs: keep_running's default), options (the
     options it reads) and summary (one line). The one table the Python package derives its planner
     choices, traits and help from.
     """
@@ -913,6 +1156,16 @@ def shortest_curve(model: MotionModel, start: typing.Any, goal: typing.Any) -> C
     'dubins', for 'reeds-shepp' at unit costs (with other factors, the cheapest Reeds-Shepp word) and for
     'point-turn'; coincident poses give the empty curve.
     """
+def tree_curve_points(model: MotionModel, nodes: typing.Any, parents: typing.Any, spacing: typing.Any, child_to_parent: bool = False) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    The edges of a search tree as `model` drives them, for a picture: nodes (N, 3) finite (x, y, yaw),
+    parents (N,) integers (-1 for a root, else another vertex's index). For each vertex with a parent,
+    in order, the positions along the model's cheapest curve from its parent to it (child_to_parent:
+    from it to its parent, as RRT-Connect's goal tree drives them), at most `spacing` (> 0) apart as
+    Curve.sample gives them, a row of NaN between two edges: float64 (M, 2), one polyline whose NaN
+    rows split it into the edges; (0, 2) when no vertex has a parent. Raises ValueError naming the
+    argument (a bad parent index, spacing, or more points than the memory limit). Releases the GIL.
+    """
 INSERT_MODES: tuple = ('per-scan', 'per-beam')
 NEAREST_NEIGHBORS: tuple = ('gnat', 'sqrt-approx', 'linear')
-PLANNERS: tuple = ('rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star', 'any-angle')
+PLANNERS: tuple = ('rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star', 'any-angle', 'hybrid-a-star')

@@ -93,7 +93,8 @@ bool symmetric(const MotionModel& model);
 // that a plotting library draws as separate pieces. Empty when no vertex has a parent. That curve is
 // the edge the sampling planners checked and charged (se2_validity.hpp: a motion is the cheapest
 // curve from one pose to the other); Hybrid A*'s edges are its primitives, which are the cheapest
-// curves between their ends while an arc turns less than a quarter turn. Throws std::invalid_argument
+// curves between their ends (its arcs turn a few heading bins of 5 degrees; at unit costs an arc of
+// the turning radius is the cheapest curve up to a half turn). Throws std::invalid_argument
 // when nodes and parents differ in length, a parent is not -1 or another vertex's index, a node is not
 // finite, spacing is not > 0, one edge would need more than sample_curve's poses or the whole
 // polyline more than the memory limit (memory_budget.hpp).
