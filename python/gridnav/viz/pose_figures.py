@@ -115,8 +115,9 @@ def plot_footprints(ax: Axes, footprint: _core.Footprint, poses: np.ndarray, *, 
 
 def outline_poses(poses: np.ndarray, count: int) -> np.ndarray:
     """float64 (<= count, 3): poses of a sampled path (N, 3) spread evenly by the length travelled,
-    its two ends left out (they have their own outlines); each the sample nearest its share of the
-    length, no sample twice; none when the path does not move (a turn on the spot)."""
+    its two ends left out (they have their own outlines); each the first sample at or past its share
+    of the length (so within the path's spacing of it), no sample twice; none when the path does not
+    move (a turn on the spot)."""
     poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
     if len(poses) < 2:
         return poses[:0]
