@@ -17,7 +17,9 @@ from gridnav.formats.atomic import atomic_write
 from gridnav.io.mapping_files import save_figure
 from gridnav.pipelines.map_planning import MapPlanningRun
 from gridnav.pipelines.planning import PlanningRun
+from gridnav.pipelines.pose_planning import compass_pose, core_footprint, core_motion
 from gridnav.viz.plan_figures import convergence_figure, plan_figure
+from gridnav.viz.pose_figures import pose_plan_figure
 
 # The planners whose plan.json is one of the canonical outputs (`gridnav run`'s plan_rrt.json and
 # plan_rrt_star.json, without the shortcut): their key set stays what it was before the set-up time was
@@ -188,8 +190,14 @@ def plan_title(run: PlanningRun) -> str:
         if run.unknown_length is not None:
             outcome += f", {run.unknown_length:.2f}{unit} of it through unknown cells"
     else:
-        outcome = "no path within the budget" if info.samples else "no path"
-    if not info.samples:
+        outcome = "no path" if r.stop_reason == "search_complete" else "no path within the budget"
+    if run.robot is not None:
+        robot = run.robot
+        turning = f", turning radius {robot.turning_radius:g}{unit}" if robot.turning_radius is not None else ""
+        work = (f"{r.iterations} expansions" if info.kind == "lattice-search"
+                else f"{r.tree.size} vertices, {r.iterations} iterations, step {s.step:g}{unit}, seed {s.seed}")
+        stats = f"{robot.motion}{turning}, footprint {robot.footprint}; {work}"
+    elif not info.samples:
         bends = f"{len(r.path) - 2} corners" if r.solved else "no corners"
         stats = f"the exact shortest path for a point robot: {bends}, no tree"
     elif info.two_trees:  # no goal bias: the goal tree grows towards the start tree instead
@@ -210,6 +218,8 @@ def run_figure(run: PlanningRun, outlines: np.ndarray | None = None) -> Figure:
     r, s = run.result, run.spec
     info = planner_info(s.planner)
     metric = length_unit(run) == "m"
+    if run.robot is not None:
+        return pose_run_figure(run, metric)
     no_tree = np.zeros((0, 2)), np.zeros(0, dtype=np.int64)
     nodes, parents = no_tree if r.tree is None else (r.tree.nodes[:, :2], r.tree.parents)
     # The picture is the grid as it is stored, in its own frame: so are the tree and the path; the
@@ -232,6 +242,25 @@ def run_figure(run: PlanningRun, outlines: np.ndarray | None = None) -> Figure:
                       f"({run.pose.x:g}, {run.pose.y:g})")
         ax.set_ylabel("y along the grid (m)")
     return fig
+
+
+def core_query(run: PlanningRun) -> tuple[tuple[float, float, float], tuple[float, float, float]]:
+    """A pose run's start and goal as the core planned them: yaw in radians in the grid's frame (the
+    canonical scene's compass headings converted; a turned map's world poses carried into its grid)."""
+    s = run.spec
+    if run.frame == "image":
+        return compass_pose(s.start), compass_pose(s.goal)
+    if isinstance(run, MapPlanningRun) and run.pose.turned:
+        return tuple((*run.in_grid(p[:2]), p[2] - run.pose.yaw) for p in (s.start, s.goal))
+    return tuple(s.start), tuple(s.goal)
+
+
+def pose_run_figure(run: PlanningRun, metric: bool) -> Figure:
+    """The picture of a plan for a robot with a heading (viz/pose_figures.py)."""
+    start, goal = core_query(run)
+    return pose_plan_figure(run.occupied, run.geometry, run.result, core_footprint(run.robot), core_motion(run.robot),
+                            start, goal, plan_title(run), y_up=metric, unit="m" if metric else "",
+                            log_odds=run.log_odds)
 
 
 def write_planning_files(run: PlanningRun, out_dir: Path, stem: str = "plan", optimum: float | None = None,
