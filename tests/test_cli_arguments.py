@@ -17,7 +17,7 @@ from gridnav import _core
 from gridnav.cli import build_parser, main
 
 WILLOW = Path(__file__).resolve().parent.parent / "data" / "ros_maps" / "willow_garage"
-POINT_FORMS = {"X,Y": "-3.5,-26.9", "X,Y,HEADING": "-0.75,-2.9,-90"}
+POINT_FORMS = {"X,Y": "-3.5,-26.9", "X,Y,HEADING": "-0.75,-2.9,-90", "X,Y[,YAW]": "-3.5,-26.9,-1.5"}
 
 
 def commands() -> dict[str, argparse.ArgumentParser]:
@@ -69,9 +69,13 @@ def test_a_negative_point_in_each_spelling(typed):
 
 
 def test_a_bad_negative_point_is_the_options_one_line_error(capsys):
+    assert main(["plan", "--out", "o", "--start", "-3.5,-26.9,7,1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["gridnav plan: error: argument --start: must be 2 numbers X,Y, got '-3.5,-26.9,7,1'"]
+    # A heading where the robot is a point: the command line says which form it wants.
     assert main(["plan", "--out", "o", "--start", "-3.5,-26.9,7"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert err == ["gridnav plan: error: argument --start: must be 2 numbers X,Y, got '-3.5,-26.9,7'"]
+    assert len(err) == 1 and "--start has a heading, but the robot is a point" in err[0]
 
 
 def test_an_option_without_a_value_still_says_so(capsys):

@@ -16,7 +16,7 @@ import pytest
 
 import gridnav
 from gridnav import _core
-from gridnav.config import PLANNERS
+from gridnav.config import POINT_PLANNERS as PLANNERS  # the pose planners: tests/test_pose_planning.py
 
 START = (70.0, 422.0)
 GOAL = (658.0, 435.0)

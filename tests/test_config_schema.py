@@ -43,8 +43,8 @@ MISTAKES = [
     ("[210, 300, 90]", "[210, nan, 90]", r"mapping\.poses\[0\]\[1\] must be a finite number, got nan"),
     # choices are literal sets, ranges are checked, types are not coerced
     ('planner = "rrt" ', 'planner = "prm" ',  # (an alias such as "rrt*" is a name: tests/test_planner_registry.py)
-     r"planning\.planner must be one of 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or 'any-angle', "
-     r"got 'prm'"),
+     r"planning\.planner must be one of 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star', 'any-angle' or "
+     r"'hybrid-a-star', got 'prm'"),
     ('mode = "per-scan"', 'mode = "per_scan"', r"mapping\.mode must be one of 'per-scan' or 'per-beam', got 'per_scan'"),
     ("goal_bias = 0.05", "goal_bias = 1.5", r"planning\.goal_bias must be <= 1, got 1\.5"),
     ("width = 1000", "width = 1000.0", r"world\.width must be an integer, got 1000\.0"),
@@ -124,7 +124,8 @@ def _subcommand(name: str):
 def test_the_cli_derives_its_options_from_the_schema():
     plan = _subcommand("plan")
     dests = {a.dest for a in plan._actions} - {"help", "scenario", "out", "map"}
-    assert dests == set(PlanningConfig.model_fields)
+    # The planning table's fields, and the robot's (the [robot] table; --robot picks its kind).
+    assert dests == set(PlanningConfig.model_fields) | set(gridnav.Robot.model_fields) | {"robot"}
     choices = {a.dest: a.choices for a in plan._actions if a.choices}
     assert tuple(choices["planner"]) == PLANNERS and tuple(choices["nearest"]) == NEAREST_NEIGHBORS
     assert tuple({a.dest: a.choices for a in _subcommand("map")._actions if a.choices}["mode"]) == INSERT_MODES

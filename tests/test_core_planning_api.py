@@ -216,7 +216,7 @@ def test_the_module_level_plan_function_is_gone():
 
 
 def test_the_canonical_names_come_from_the_core():
-    assert _core.PLANNERS == ("rrt", "rrt-star", "rrt-connect", "informed-rrt-star", "any-angle")
+    assert _core.PLANNERS == ("rrt", "rrt-star", "rrt-connect", "informed-rrt-star", "any-angle", "hybrid-a-star")
     assert _core.NEAREST_NEIGHBORS == ("gnat", "sqrt-approx", "linear")
 
 
@@ -234,6 +234,10 @@ def test_options_are_keyword_only(world):
 
 def test_every_canonical_name_is_accepted_and_reported(world):
     for planner in _core.PLANNERS:
+        if planner == "hybrid-a-star":  # for a robot with a heading only
+            with pytest.raises(ValueError, match="plans for a robot with a heading"):
+                _core.Planner(world, **{**OPTIONS, "planner": planner})
+            continue
         for nearest in _core.NEAREST_NEIGHBORS:
             p = _core.Planner(world, **{**OPTIONS, "planner": planner, "nearest": nearest})
             assert (p.planner, p.nearest) == (planner, nearest)
@@ -264,8 +268,8 @@ def test_none_means_the_planners_own_choice(world):
         ("gamma", 0.0, "Planner: gamma must be > 0 when given, got 0"),
         ("gamma", -3.0, "Planner: gamma must be > 0 when given, got -3"),
         ("robot_radius", -1.0, "Planner: robot_radius must be >= 0, got -1"),
-        ("planner", "prm", "Planner: planner must be 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star' or "
-                           "'any-angle', got 'prm'"),
+        ("planner", "prm", "Planner: planner must be 'rrt', 'rrt-star', 'rrt-connect', 'informed-rrt-star', "
+                           "'any-angle' or 'hybrid-a-star', got 'prm'"),
         ("nearest", "kd-tree", "Planner: nearest must be 'gnat', 'sqrt-approx' or 'linear', got 'kd-tree'"),
         ("seed", -1, "Planner: seed must be an integer in [0, 2^64), got -1"),
     ],

@@ -10,7 +10,8 @@ import pytest
 
 import gridnav
 from gridnav.cli import main
-from gridnav.config import PLANNERS
+from gridnav.config import PLANNERS as ALL_PLANNERS
+from gridnav.config import POINT_PLANNERS as PLANNERS
 from independent_geometry import path_is_collision_free
 
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -150,7 +151,9 @@ def test_bad_plan_arguments_exit_2(tmp_path, capsys, args, message):
     ("step = 25.0", "step = 0", r"planning\.step"),
     ('planner = "rrt" ', 'planner = "prm" ', r"planning\.planner"),
     ("start = [70, 422]", "start = [300, 300]", r"planning\.start.*occupied"),
-    ("start = [70, 422]", "start = [70]", r"planning\.start must be a list of 2 numbers, got \[70\]"),
+    ("start = [70, 422]", "start = [70]",
+     r"planning\.start: must be \[x, y\] or, with a \[robot\], a pose \[x, y, heading\], got \[70\.0\]"),
+    ("start = [70, 422]", "start = [70, 422, 90]", r"planning\.start \[70\.0, 422\.0, 90\.0\] has a heading, but the scenario has no \[robot\]"),
     ("seed = 1", "seed = 1.5", r"planning\.seed"),
     ("seed = 1", "seed = 1\ncolour = 3", r"planning\.colour is not a known key"),
     ('unknown = "free"', 'unknown = "maybe"', r"planning\.unknown"),
@@ -204,7 +207,7 @@ def test_informed_rrt_star_reports_the_informed_sets_gamma(tmp_path):
 def test_plan_lists_every_planner_and_the_shortcut(capsys):
     assert main(["plan", "--help"]) == 0
     text = " ".join(capsys.readouterr().out.split())
-    assert "{" + ",".join(PLANNERS) + "}" in text and "--shortcut, --no-shortcut" in text
+    assert "{" + ",".join(ALL_PLANNERS) + "}" in text and "--shortcut, --no-shortcut" in text
     assert main(["plan", "--out", "never", "--planner", "prm"]) == 2
     assert "invalid choice: 'prm'" in capsys.readouterr().err
 

@@ -11,7 +11,7 @@ from matplotlib.colors import to_rgba
 from matplotlib.patches import Circle
 
 import gridnav
-from gridnav.config import PLANNERS
+from gridnav.config import POINT_PLANNERS as PLANNERS  # a pose plan's picture: tests/test_pose_figures.py
 from gridnav.io.planning_files import run_figure, write_planning_files
 from gridnav.viz.plan_figures import SPARSE_STYLE, tree_junctions, tree_style
 

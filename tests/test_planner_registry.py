@@ -27,15 +27,19 @@ def test_the_names_titles_and_kinds_are_the_cores():
     table = _core.planner_registry()
     assert PLANNERS == tuple(entry["name"] for entry in table) == _core.PLANNERS
     assert dict(PLANNER_TITLES) == {entry["name"]: entry["title"] for entry in table}
-    assert {p.kind for p in REGISTRY.values()} == {"single-tree", "two-trees", "exact-search"}
-    assert SAMPLING_PLANNERS == tuple(p for p in PLANNERS if planner_info(p).kind != "exact-search")
+    assert {p.kind for p in REGISTRY.values()} == {"single-tree", "two-trees", "exact-search", "lattice-search"}
+    assert SAMPLING_PLANNERS == tuple(p for p in PLANNERS if planner_info(p).kind in ("single-tree", "two-trees"))
+    assert {p for p in PLANNERS if not planner_info(p).point} == {"hybrid-a-star"}
+    assert {p for p in PLANNERS if not planner_info(p).poses} == {"any-angle"}
     for entry in table:
         info = planner_info(entry["name"])
         assert set(info.options) <= set(PlannerSettings.model_fields) - {"planner"}
         assert info.summary and info.title
         for alias in info.aliases:  # the core's parser takes them
             world = gridnav.OccupancyGrid(gridnav.GridGeometry(20, 20, 1.0, (0.0, 0.0)))
-            assert gridnav.Planner(world, planner=alias).planner == info.name
+            planner = (gridnav.Planner(world, planner=alias) if info.point else
+                       gridnav.PosePlanner(world, gridnav.Robot(footprint=[1.0], motion="point-turn"), planner=alias))
+            assert planner.planner == info.name
 
 
 def test_one_set_of_defaults_from_the_core():
@@ -50,8 +54,12 @@ def test_one_set_of_defaults_from_the_core():
 
 def test_each_planner_resolves_keep_running_from_its_registry_entry(canonical):
     world = gridnav.planning_grid(canonical, canonical.planning)
+    car = gridnav.Robot(footprint=[20.0, 10.0], turning_radius=30.0)
     for name, info in REGISTRY.items():
-        assert gridnav.Planner(world, planner=name).keep_running == info.anytime
+        if info.point:
+            assert gridnav.Planner(world, planner=name).keep_running == info.anytime
+        if info.poses:
+            assert gridnav.PosePlanner(world, car, planner=name).keep_running == info.anytime
 
 
 def test_the_cli_choices_and_help_come_from_the_registry(capsys):

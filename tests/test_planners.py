@@ -10,7 +10,7 @@ import pytest
 
 import gridnav
 from gridnav import _core
-from gridnav.config import PLANNERS
+from gridnav.config import POINT_PLANNERS as PLANNERS  # the pose planners: tests/test_pose_planning.py
 from independent_geometry import occupied_boxes, path_is_collision_free, segments_enter_boxes
 
 START = (70.0, 422.0)

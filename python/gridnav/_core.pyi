@@ -660,10 +660,11 @@ class PosePlanner:
     along the model's exact cheapest curves, and Hybrid A*; every motion certified collision-free for
     the footprint by FootprintChecker (check_tolerance: its bound along arcs, world units, > 0).
     """
-    def __init__(self, grid: OccupancyGrid, footprint: ..., motion: ..., *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.Any, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, seed: typing.Any, check_tolerance: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    def __init__(self, grid: OccupancyGrid, footprint: ..., motion: ..., *, planner: str, nearest: str, step: typing.SupportsFloat | typing.SupportsIndex, goal_bias: typing.SupportsFloat | typing.SupportsIndex, goal_radius: typing.SupportsFloat | typing.SupportsIndex, max_iterations: typing.Any, time_limit: typing.SupportsFloat | typing.SupportsIndex, keep_running: bool | None, gamma: typing.SupportsFloat | typing.SupportsIndex | None, seed: typing.Any, shortcut: bool, check_tolerance: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
-        The options are the point planner's (Planner) but robot_radius and shortcut; the distance and
-        the step are the cost of the model's curves (their length without cost factors).
+        The options are the point planner's (Planner) but robot_radius; the distance and the step are the
+        cost of the model's curves (their length without cost factors). shortcut: drop the path's
+        waypoints where the cheapest curve between two non-adjacent ones is cheaper and certified free.
         """
     def plan(self, start: typing.Any, goal: typing.Any) -> PlannerResult:
         """

@@ -132,13 +132,13 @@ def add_schema_options(parser: argparse.ArgumentParser, model: type[BaseModel], 
             kwargs["choices"] = list(typing.get_args(annotation))
         elif annotation is bool:
             kwargs["action"] = argparse.BooleanOptionalAction
+        elif typing.get_origin(annotation) is tuple and typing.get_args(annotation)[-1] is Ellipsis:
+            kwargs["type"] = points("X,Y[,YAW]")  # a point, or a pose with a heading (PointOrPose)
+            kwargs["metavar"] = "X,Y[,YAW]"
         elif typing.get_origin(annotation) is tuple:
             form = {2: "X,Y", 3: "X,Y,HEADING"}[len(typing.get_args(annotation))]
             kwargs["type"] = points(form)
             kwargs["metavar"] = form
-        elif _point_or_pose(annotation):
-            kwargs["type"] = points("X,Y[,YAW]")
-            kwargs["metavar"] = "X,Y[,YAW]"
         else:
             kwargs["type"] = annotation
         kwargs["help"] = help_text.replace("%", "%%")
@@ -154,15 +154,6 @@ def add_old_names(parser: argparse.ArgumentParser, name: str, kwargs: dict[str, 
     for old in old_names:
         parser.add_argument(old, **{**kwargs, "help": argparse.SUPPRESS}, action=OldOptionName,
                             new_name=option_name((name,)))
-
-
-def _point_or_pose(annotation: Any) -> bool:
-    """A union of a 2-tuple and a 3-tuple: a point, or a pose with a heading."""
-    if typing.get_origin(annotation) not in (typing.Union, types.UnionType):
-        return False
-    sizes = sorted(len(typing.get_args(_without_none(a))) for a in typing.get_args(annotation)
-                   if typing.get_origin(_without_none(a)) is tuple)
-    return sizes == [2, 3]
 
 
 def _without_none(annotation: Any) -> Any:

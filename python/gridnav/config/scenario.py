@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from pydantic import Field, PrivateAttr, model_validator
+from pydantic import AfterValidator, Field, PrivateAttr, model_validator
 
 from gridnav.config.choices import InsertModeName, PlanOn, UnknownPolicy
 from gridnav.config.planner_settings import PlannerSettings, StrictModel
@@ -19,6 +19,16 @@ from gridnav.config.robot import Robot
 # TOML has lists, not tuples: a fixed-length list of strict numbers.
 Point = Annotated[tuple[float, float], Field(strict=False, description="[x, y]")]
 PoseValues = Annotated[tuple[float, float, float], Field(strict=False, description="[x, y, heading]")]
+
+
+def _point_or_pose(value: tuple[float, ...]) -> tuple[float, ...]:
+    if len(value) not in (2, 3):
+        raise ValueError(f"must be [x, y] or, with a [robot], a pose [x, y, heading], got {list(value)}")
+    return value
+
+
+# A point, or with a [robot] a pose: two or three numbers (the scenario checks which).
+PointOrPose = Annotated[tuple[float, ...], Field(strict=False), AfterValidator(_point_or_pose)]
 
 # Dense grids beyond this many cells per side are refused by the schema (the core checks memory).
 MAX_SIDE_CELLS = 2**31 - 1
@@ -120,9 +130,9 @@ class PlanningConfig(PlannerSettings):
     ("world") or the mapped grid ("map"), where a cell is occupied when its probability exceeds
     ``occupied_above`` and a cell never observed counts as ``unknown``."""
 
-    start: Point | PoseValues = Field(description="start [x, y], or with a [robot] the pose [x, y, heading]; world units, "
-                                                  "headings in compass degrees")
-    goal: Point | PoseValues = Field(description="goal [x, y], or with a [robot] the pose [x, y, heading]")
+    start: PointOrPose = Field(description="start [x, y], or with a [robot] the pose [x, y, heading]; world units, "
+                                           "headings in compass degrees")
+    goal: PointOrPose = Field(description="goal [x, y], or with a [robot] the pose [x, y, heading]")
     on: PlanOn = Field("world", description="plan on the ground truth or on the mapped grid")
     occupied_above: float = Field(0.5, gt=0, lt=1, description="on the map: occupied when p exceeds this")
     unknown: UnknownPolicy = Field("free", description="on the map: what cells never observed count as")
