@@ -44,7 +44,8 @@ TURN = _core.MotionModel("point-turn", rotation_cost=1.0)
 
 def options(planner: str, **changes) -> dict:
     o = dict(planner=planner, nearest="gnat", step=8.0, goal_bias=0.05, goal_radius=6.0, max_iterations=20000,
-             time_limit=float("inf"), keep_running=None, gamma=None, seed=1, check_tolerance=0.05)
+             time_limit=float("inf"), keep_running=None, gamma=None, seed=1, shortcut=False,
+             check_tolerance=0.05)
     o.update(changes)
     return o
 
