@@ -100,18 +100,21 @@ PlannerOptions make_options(const std::string& planner, const std::string& neare
 }
 
 // Invalid starts and goals are statuses in C++; to Python they are bad arguments.
-PlannerResult checked_plan(const Planner& planner, py::handle start, py::handle goal, const char* fn) {
-    const Vector2 s = point2(start, fn, "start");
-    const Vector2 g = point2(goal, fn, "goal");
+template <class AnyPlanner, class State>
+PlannerResult planned_or_refused(const AnyPlanner& planner, const State& start, const State& goal, const char* fn) {
     PlannerResult r;
     {
         py::gil_scoped_release release;
-        r = planner.plan(s, g);
+        r = planner.plan(start, goal);
     }
     if (r.status == PlannerStatus::InvalidStart || r.status == PlannerStatus::InvalidGoal) {
         throw py::value_error(std::string(fn) + ": " + r.message);
     }
     return r;
+}
+
+PlannerResult checked_plan(const Planner& planner, py::handle start, py::handle goal, const char* fn) {
+    return planned_or_refused(planner, point2(start, fn, "start"), point2(goal, fn, "goal"), fn);
 }
 
 py::array_t<double> points_array(const Points2& p) {
@@ -130,17 +133,7 @@ py::array_t<T> vector_array(const std::vector<T>& v) {
 // Invalid starts and goals are statuses in C++; to Python they are bad arguments.
 PlannerResult checked_pose_plan(const PosePlanner& planner, py::handle start, py::handle goal) {
     const char* fn = "PosePlanner.plan";
-    const Pose2 s = pose3(start, fn, "start");
-    const Pose2 g = pose3(goal, fn, "goal");
-    PlannerResult r;
-    {
-        py::gil_scoped_release release;
-        r = planner.plan(s, g);
-    }
-    if (r.status == PlannerStatus::InvalidStart || r.status == PlannerStatus::InvalidGoal) {
-        throw py::value_error(std::string(fn) + ": " + r.message);
-    }
-    return r;
+    return planned_or_refused(planner, pose3(start, fn, "start"), pose3(goal, fn, "goal"), fn);
 }
 
 py::array_t<double> poses_array(const std::vector<CurvePoint>& points) {

@@ -82,14 +82,8 @@ PlannerResult Planner::plan(const Vector2& start, const Vector2& goal) const {
     r.setup_s = setup_s_;
     r.path.resize(0, 2);
 
-    r.message = planner_endpoint_problem(*grid_, start, o.robot_radius, "start");
-    if (r.message.empty()) {
-        r.message = planner_endpoint_problem(*grid_, goal, o.robot_radius, "goal");
-        if (!r.message.empty()) r.status = PlannerStatus::InvalidGoal;
-    } else {
-        r.status = PlannerStatus::InvalidStart;
-    }
-    if (!r.message.empty()) {
+    if (refuse_query(r, planner_endpoint_problem(*grid_, start, o.robot_radius, "start"),
+                     planner_endpoint_problem(*grid_, goal, o.robot_radius, "goal"))) {
         r.elapsed_s = budget.seconds();
         return r;
     }

@@ -34,6 +34,17 @@ void record_improvement(PlannerResult& r, long long iteration, double time_s, do
     c.push_back(Improvement{iteration, time_s, length});
 }
 
+bool refuse_query(PlannerResult& r, const std::string& start_problem, const std::string& goal_problem) {
+    if (!start_problem.empty()) {
+        r.status = PlannerStatus::InvalidStart;
+        r.message = start_problem;
+    } else if (!goal_problem.empty()) {
+        r.status = PlannerStatus::InvalidGoal;
+        r.message = goal_problem;
+    }
+    return !r.message.empty();
+}
+
 void set_solved_path(PlannerResult& r, const std::vector<Vector2>& points) {
     r.status = PlannerStatus::Solved;
     r.path.resize(static_cast<Eigen::Index>(points.size()), 2);

@@ -58,14 +58,7 @@ PlannerResult PosePlanner::plan(const Pose2& start, const Pose2& goal) const {
     PlannerResult r;
     r.setup_s = setup_s_;
     r.path.resize(0, 2);
-    r.message = pose_problem(*grid_, checker_, start, "start");
-    if (r.message.empty()) {
-        r.message = pose_problem(*grid_, checker_, goal, "goal");
-        if (!r.message.empty()) r.status = PlannerStatus::InvalidGoal;
-    } else {
-        r.status = PlannerStatus::InvalidStart;
-    }
-    if (!r.message.empty()) {
+    if (refuse_query(r, pose_problem(*grid_, checker_, start, "start"), pose_problem(*grid_, checker_, goal, "goal"))) {
         r.elapsed_s = budget.seconds();
         return r;
     }

@@ -101,6 +101,11 @@ struct PlannerResult {
 // sets first_solution_iteration and time_to_first_solution_s).
 void record_improvement(PlannerResult& result, long long iteration, double time_s, double length);
 
+// Why a query cannot be planned: the start's problem (status InvalidStart) or else the goal's
+// (InvalidGoal), each empty when there is none. Returns true, with the status and message set, when
+// one is not empty.
+bool refuse_query(PlannerResult& result, const std::string& start_problem, const std::string& goal_problem);
+
 // Sets status Solved, the path (the points in order, from the start to exactly the goal) and its
 // length, the sum of its segment lengths.
 void set_solved_path(PlannerResult& result, const std::vector<Vector2>& points);
