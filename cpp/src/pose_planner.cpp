@@ -37,13 +37,22 @@ std::string pose_problem(const OccupancyGrid& grid, const FootprintChecker& chec
     return "";
 }
 
+// GNAT prunes by the triangle inequality of a symmetric metric. The cost of a model that is not
+// symmetric (Dubins; Reeds-Shepp with reverse_cost != 1; point-turn with rotation_cost > 0) is not
+// one, so GNAT missed nearest vertices: RRT with Dubins on the canonical map found no path in 10 s,
+// where the linear search found one in 0.04 s. The linear search is exact for any distance.
+PlannerOptions exact_nearest(PlannerOptions options, const MotionModel& motion) {
+    if (options.nearest == NearestNeighborsType::Gnat && !symmetric(motion)) options.nearest = NearestNeighborsType::Linear;
+    return options;
+}
+
 }  // namespace
 
 PosePlanner::PosePlanner(const OccupancyGrid& grid, const Robot& robot, const PlannerOptions& options,
                          Clock::time_point started)
     : grid_(&checked(grid, robot, options)),
       robot_(robot),
-      options_(options),
+      options_(exact_nearest(options, robot.motion)),
       free_cells_(grid),
       space_(free_cells_, robot_.motion),
       checker_(grid, robot_.footprint, robot_.check_tolerance),

@@ -5,6 +5,9 @@
 // name, under the options' budgets. The same RRT, RRT*, Informed RRT* and RRT-Connect as the point
 // robot's (rrt.hpp ...), on the pose space; every path certified collision-free for the footprint
 // along its continuous motion (footprint_check.hpp). Seeded and reproducible as Planner is.
+// GNAT needs a symmetric metric: for a motion model whose cost is not symmetric (symmetric() of
+// motion_model.hpp false), nearest = Gnat is answered by the linear search, exact for any distance
+// (options() says so).
 #include <chrono>
 
 #include "gridnav/footprint_check.hpp"

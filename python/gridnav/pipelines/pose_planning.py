@@ -74,7 +74,10 @@ class PosePlanner(_core.PosePlanner):
 
     Options (keywords): planner, nearest, step, goal_bias, goal_radius, max_iterations, time_limit,
     keep_running, gamma, seed (see ``gridnav.PlannerSettings``); robot_radius and shortcut do not apply
-    (the footprint is the robot's shape). An unknown option raises TypeError, a bad value ValueError."""
+    (the footprint is the robot's shape). nearest "gnat" needs a symmetric cost: for a model whose cost
+    is not (Dubins; Reeds-Shepp with reverse_cost != 1; point-turn with rotation_cost > 0) the core
+    searches linearly, which is exact for any distance. An unknown option raises TypeError, a bad value
+    ValueError."""
 
     def __init__(self, grid: _core.OccupancyGrid, robot: Robot, **options: Any) -> None:
         if not isinstance(robot, Robot):
