@@ -141,11 +141,14 @@ private:
         }
     }
 
+    // The heading bins are centred on the headings the primitives reach, the start's plus whole bins:
+    // bounded by them, rounding put two consecutive ones into one bin (-35 and -40 degrees from a
+    // start at 0), and a robot turning in place, which stays in its cell, could turn no further.
     long long bin_of(const Pose2& p) const {
         const Cell c = geometry_.world_to_cell(p.x, p.y);
-        const double turns = (wrap_angle(p.yaw) + kPi) / (2.0 * kPi);
-        const long long h = static_cast<long long>(std::floor(turns * kHybridHeadingBins)) % kHybridHeadingBins;
-        return geometry_.linear_index(c) * kHybridHeadingBins + h;
+        const double bins = (p.yaw - p_.start.yaw) / (2.0 * kPi) * kHybridHeadingBins;
+        const long long h = static_cast<long long>(std::floor(bins + 0.5)) % kHybridHeadingBins;
+        return geometry_.linear_index(c) * kHybridHeadingBins + (h + kHybridHeadingBins) % kHybridHeadingBins;
     }
 
     // A lower bound of the length of any path of the reference point from p to the goal through free

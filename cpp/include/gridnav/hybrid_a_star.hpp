@@ -27,7 +27,8 @@ namespace gridnav {
 
 struct PoseProblem;
 
-// The heading bins of the search: 72, five degrees each, as Nav2's Smac Hybrid-A* by default.
+// The heading bins of the search: 72, five degrees each, as Nav2's Smac Hybrid-A* by default, centred
+// on the start's heading plus whole bins (the headings the primitives reach).
 inline constexpr int kHybridHeadingBins = 72;
 
 // Runs Hybrid A* on `problem` (the generator is not used: the search is deterministic). Fills the
