@@ -46,7 +46,8 @@ PlannerOptions options(PlannerType type) {
     o.step = 8.0;
     o.goal_radius = 6.0;
     o.goal_bias = 0.1;
-    o.max_iterations = 20000;
+    // Hybrid A* expands up to 72 headings a cell: a point-turn robot needs 36,159 expansions below.
+    o.max_iterations = type == PlannerType::HybridAStar ? 100000 : 20000;
     o.time_limit_s = INFINITY;
     o.keep_running = false;
     o.seed = 3;
@@ -193,4 +194,37 @@ TEST_CASE("A walled-in goal: Hybrid A* proves its lattice holds no path") {
     const PlannerResult r = planner.plan({10.0, 20.0, 0.0}, {50.0, 20.0, 0.0});
     CHECK(r.status == PlannerStatus::NoPath);
     CHECK(r.stop_reason == StopReason::SearchComplete);
+}
+
+TEST_CASE("GNAT is answered by the linear search where the model's cost is not symmetric") {
+    const OccupancyGrid grid = walled_grid();
+    CHECK(PosePlanner(grid, car(MotionKind::Dubins), options(PlannerType::Rrt)).options().nearest ==
+          NearestNeighborsType::Linear);
+    CHECK(PosePlanner(grid, car(MotionKind::PointTurn), options(PlannerType::Rrt)).options().nearest ==
+          NearestNeighborsType::Linear);  // rotation_cost 1
+    CHECK(PosePlanner(grid, car(MotionKind::ReedsShepp), options(PlannerType::Rrt)).options().nearest ==
+          NearestNeighborsType::Gnat);
+    Robot costly = car(MotionKind::ReedsShepp);
+    costly.motion.reverse_cost = 2.0;
+    CHECK(PosePlanner(grid, costly, options(PlannerType::Rrt)).options().nearest == NearestNeighborsType::Linear);
+    PlannerOptions sqrt_approx = options(PlannerType::Rrt);
+    sqrt_approx.nearest = NearestNeighborsType::SqrtApprox;
+    CHECK(PosePlanner(grid, car(MotionKind::Dubins), sqrt_approx).options().nearest == NearestNeighborsType::SqrtApprox);
+}
+
+TEST_CASE("Hybrid A* turns in place as far round as it needs, whatever the start's heading") {
+    // Facing a wall, with a second wall between the start and the goal, so that no analytic curve
+    // from the start is free: the robot must turn in place well beyond +-35 degrees before it drives.
+    // (Heading bins bounded by the headings it reaches let rounding put two of them into one bin, and
+    // the turn stopped there.)
+    OccupancyGrid grid(GridGeometry(60, 40, 1.0, 0.0, 0.0));
+    grid.add_rectangle(26.0, 0.0, 28.0, 40.0);
+    grid.add_rectangle(0.0, 27.0, 15.0, 29.0);
+    const PosePlanner planner(grid, car(MotionKind::PointTurn), options(PlannerType::HybridAStar));
+    for (const double yaw : {0.0, 0.3, -2.0}) {
+        CAPTURE(yaw);
+        const Pose2 start{20.0, 20.0, yaw};
+        const Pose2 goal{5.0, 35.0, 0.0};
+        check_path(planner, planner.plan(start, goal), start, goal);
+    }
 }
