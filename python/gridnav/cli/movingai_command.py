@@ -4,6 +4,9 @@ on an existing ``dask.distributed`` cluster (``--scheduler ADDRESS``) or in this
 (``--serial``); the files of ``gridnav.io.movingai_results`` and the ``plan.png`` of
 ``gridnav.io.movingai_picture``.
 
+With ``--robot car|diff-drive`` and the robot's options (as ``gridnav plan``'s), every run plans poses
+with a pose planner; the headings of each query are drawn from ``--heading-seed`` (docs/sweeps.md).
+
 Every argument is checked, and the map and the queries read, before any work starts: a mistake is
 one line ``gridnav movingai: ...`` and exit code 2. The results folder is written beside and swapped
 in whole, as every command's; the journal of the tasks done is kept beside it (``DIR.journal``), so
@@ -19,6 +22,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 from gridnav.cli.common import add_schema_options, option_name, say
+from gridnav.cli.robot_options import add_robot_options, robot_from
 from gridnav.cli.sweep_options import (add_out_option, add_where_options, check_where, comma_choices, journal_folder,
                                        retried_text, where_text)
 from gridnav.cli.sweep_progress import SweepProgress
@@ -55,6 +59,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--first-seed", type=int, default=None, metavar="S",
                    help="the first run's seed; the others follow it (default: 1)")
     add_schema_options(p, PlannerSettings, SWEEP_SETTINGS)
+    add_robot_options(p)
+    p.add_argument("--heading-seed", type=int, default=None, metavar="S",
+                   help="with a robot: the seed of the queries' start and goal headings (default: "
+                        f"{MovingAISweep.model_fields['heading_seed'].default})")
+    p.add_argument("--heading-draws", type=int, default=None, metavar="N",
+                   help="with a robot: the heading pairs a query may draw until both poses are free, else it is "
+                        f"skipped (default: {MovingAISweep.model_fields['heading_draws'].default})")
     add_where_options(p)
     p.set_defaults(func=run)
 
@@ -74,6 +85,14 @@ def sweep_from(args: argparse.Namespace) -> MovingAISweep:
     validated(PlannerSettings, settings, "command line", option_name)
     data = {"queries": _queries(args.queries), "planners": comma_choices(args.planners, "--planners", PLANNERS, "planner"), "settings": settings}
     data.update({k: v for k, v in (("seeds", args.seeds), ("first_seed", args.first_seed)) if v is not None})
+    robot = robot_from(args, None)
+    headings = {k: v for k, v in (("heading_seed", args.heading_seed), ("heading_draws", args.heading_draws))
+                if v is not None}
+    if robot is None and headings:
+        raise ValueError(f"command line: {option_name((next(iter(headings)),))} needs a robot with a heading "
+                         f"(--robot car or diff-drive)")
+    if robot is not None:
+        data.update(robot=robot, **headings)
     return validated(MovingAISweep, data, "command line", option_name)
 
 
@@ -92,8 +111,10 @@ def run(args: argparse.Namespace) -> int:
     started = datetime.now(timezone.utc)
     count = "all" if sweep.queries is None else str(sweep.queries)
     where = where_text(args)
+    robot = "" if sweep.robot is None else (f", a {sweep.robot.kind} ({sweep.robot.motion}), headings of seed "
+                                            f"{sweep.heading_seed}")
     say(f"{COMMAND}: {args.map.name}: queries {count} x {len(sweep.planners)} planners "
-        f"({', '.join(PLANNER_TITLES[p] for p in sweep.planners)}) x {sweep.seeds} seeds, {where}; journal "
+        f"({', '.join(PLANNER_TITLES[p] for p in sweep.planners)}) x {sweep.seeds} seeds{robot}, {where}; journal "
         f"{journal_folder(args)}/")
     progress = SweepProgress(COMMAND)
     try:
@@ -108,6 +129,10 @@ def run(args: argparse.Namespace) -> int:
     say(f"{COMMAND}: {result.total_tasks} tasks ({len(result.runs)} runs, {len(result.queries)} optimums) "
         f"{o.where}, {o.elapsed_s:.2f} s; resumed from the journal {len(o.resumed)}, failed {len(o.failed)}, "
         f"on a worker that died and run again: {retried}")
+    if sweep.robot is not None:
+        skipped = ", ".join(str(q.index) for q in result.skipped) or "none"
+        say(f"{COMMAND}: queries skipped, as no heading pair of {sweep.heading_draws} drawn put the footprint on "
+            f"free cells at both ends: {len(result.skipped)} ({skipped})")
     for key, message in o.failed.items():
         say(f"{COMMAND}: failed: {key}: {message}")
     sys.stdout.write((args.out / "summary.md").read_text())

@@ -74,6 +74,11 @@ class Robot(StrictModel):
         return self
 
     @property
+    def kind(self) -> str:
+        """"car" (an arc-driving model) or "diff-drive" (point-turn), as the CLI's ``--robot`` names them."""
+        return "diff-drive" if self.motion == "point-turn" else "car"
+
+    @property
     def shape(self) -> str:
         """"circle", "rectangle" or "polygon", from the footprint's form."""
         if self.footprint and isinstance(self.footprint[0], list):

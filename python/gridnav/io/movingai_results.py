@@ -2,8 +2,11 @@
 
 - ``runs.csv``: one row a run (map, query, bucket, planner, seed, success, path length, the ``.scen``
   octile optimum, the any-angle optimum, both ratios, time to the first solution, final time,
-  iterations, tree size, why it stopped);
-- ``paths.json``: the paths (map, query, planner, seed, start, goal, path);
+  iterations, tree size, why it stopped); a sweep with a robot adds ``ROBOT_COLUMNS`` after them (the
+  robot's kind and motion model, the headings' seed and the start's and goal's yaw in radians), and
+  its optimums are still the point's;
+- ``paths.json``: the paths (map, query, planner, seed, start, goal, path; a robot's run: start and
+  goal as poses (x, y, yaw) and the curve's ``segments``, None unless solved);
 - ``summary.json`` and ``summary.md``: per planner, the success rate, the median path length over
   each optimum, the median times (see ``summary_rows``);
 - ``ompl/<map>_q<query>.log``: each query as an experiment in OMPL's benchmark log format, every
@@ -35,6 +38,8 @@ from gridnav.pipelines.movingai_runs import MovingAISweepResult
 CSV_COLUMNS = ("map", "query", "bucket", "planner", "seed", "success", "path_length", "octile_optimum",
                "any_angle_optimum", "length_over_octile", "length_over_any_angle", "time_to_first_solution_s",
                "final_time_s", "iterations", "tree_size", "stop_reason")
+# A robot sweep's columns after CSV_COLUMNS: a point sweep's CSV has CSV_COLUMNS only, as before robots.
+ROBOT_COLUMNS = ("robot", "motion", "heading_seed", "start_yaw", "goal_yaw")
 # What a log's run holds (names and types as OMPL's own logs have them where OMPL measures the same
 # thing), in OMPL's order: sorted by name. ompl_benchmark_statistics.py makes each name a column of
 # its SQLite table with the spaces as underscores and no quotes: a name is words of letters only.
@@ -53,8 +58,13 @@ def ratio(length: float | None, optimum: float | None) -> float | None:
     return None if length is None or not optimum else length / optimum
 
 
-def csv_row(run: dict[str, Any]) -> dict[str, Any]:
-    row = {k: run.get(k) for k in CSV_COLUMNS}
+def csv_columns(runs: list[dict[str, Any]]) -> tuple[str, ...]:
+    """CSV_COLUMNS, and ROBOT_COLUMNS after them when the runs are a robot's."""
+    return CSV_COLUMNS + ROBOT_COLUMNS if any("robot" in r for r in runs) else CSV_COLUMNS
+
+
+def csv_row(run: dict[str, Any], columns: tuple[str, ...] = CSV_COLUMNS) -> dict[str, Any]:
+    row = {k: run.get(k) for k in columns}
     row["length_over_octile"] = ratio(run["path_length"], run["octile_optimum"])
     row["length_over_any_angle"] = ratio(run["path_length"], run["any_angle_optimum"])
     return {k: ("" if v is None else v) for k, v in row.items()}
@@ -112,11 +122,12 @@ def _write_text(path: Path, text: str) -> None:
         f.write(text)
 
 
-def write_csv(path: Path, runs: list[dict[str, Any]]) -> None:
+def write_csv(path: Path, runs: list[dict[str, Any]], robot: bool = False) -> None:
+    columns = CSV_COLUMNS + ROBOT_COLUMNS if robot else csv_columns(runs)
     buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=CSV_COLUMNS, lineterminator="\n")
+    writer = csv.DictWriter(buffer, fieldnames=columns, lineterminator="\n")
     writer.writeheader()
-    writer.writerows(csv_row(r) for r in runs)
+    writer.writerows(csv_row(r, columns) for r in runs)
     _write_text(path, buffer.getvalue())
 
 
@@ -179,8 +190,10 @@ def write_movingai_results(result: MovingAISweepResult, out_dir: Path, started: 
     out_dir.mkdir(parents=True, exist_ok=True)
     started = started or datetime.now(timezone.utc)
     written = []
-    write_csv(out_dir / "runs.csv", result.runs)
-    paths = [{k: r[k] for k in ("map", "query", "planner", "seed", "start", "goal", "path")} for r in result.runs]
+    write_csv(out_dir / "runs.csv", result.runs, robot=result.sweep.robot is not None)
+    # A robot's run adds its curve's segments (start pose, kinds, signed lengths, radii) to its path.
+    paths = [{k: r[k] for k in ("map", "query", "planner", "seed", "start", "goal", "path", "segments") if k in r}
+             for r in result.runs]
     _write_text(out_dir / "paths.json", json.dumps(paths, allow_nan=False) + "\n")
     rows = summary_rows(result.runs, result.sweep.planners)
     _write_text(out_dir / "summary.json", json.dumps(rows, indent=1, allow_nan=False) + "\n")
@@ -194,15 +207,19 @@ def write_movingai_results(result: MovingAISweepResult, out_dir: Path, started: 
     o = result.outcome
     manifest = {
         "map": str(result.map_file), "scenario": str(result.scenario_file),
-        "sweep": result.sweep.model_dump(mode="json"), "queries": [q.index for q in result.queries],
+        "sweep": result.sweep.as_json(), "queries": [q.index for q in result.queries],
         "tasks": result.total_tasks, "done": len(o.results), "runs": len(result.runs),
         "where": o.where, "workers": o.workers, "elapsed_s": o.elapsed_s,
         "resumed": o.resumed, "retried": o.retried, "failed": o.failed,
     }
+    if result.sweep.robot is not None:
+        manifest["skipped_queries"] = [q.index for q in result.skipped]
+        manifest["headings"] = {str(r["query"]): {k: r[k] for k in ("heading_seed", "heading_draw", "start_yaw",
+                                                                     "goal_yaw")} for r in result.runs}
     _write_text(out_dir / "sweep.json", json.dumps(manifest, indent=1, allow_nan=False) + "\n")
     written.append(out_dir / "sweep.json")
     return written
 
 
-__all__ = ["CSV_COLUMNS", "RUN_PROPERTIES", "csv_row", "ompl_experiment", "summary_markdown", "summary_rows",
+__all__ = ["CSV_COLUMNS", "ROBOT_COLUMNS", "RUN_PROPERTIES", "csv_columns", "csv_row", "ompl_experiment", "summary_markdown", "summary_rows",
            "write_movingai_results"]

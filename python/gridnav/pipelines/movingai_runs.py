@@ -17,6 +17,15 @@ The two optimums. The ``.scen`` file gives the shortest 8-connected path (octile
 cutting); an any-angle path (every planner's here) can be shorter than it, down to the exact
 any-angle optimum (``any_angle_optimum``), which the sweep computes once per query. Both ratios are
 reported: over the octile optimum a good any-angle path scores below 1.
+
+With a robot (``MovingAISweep.robot``). A query's cells are the positions of its start and goal
+poses; their headings are drawn by ``draw_headings``: the generator
+``numpy.random.default_rng([heading_seed, query index])`` gives pairs (start yaw, goal yaw), each
+uniform in [-pi, pi) as ``-pi + 2 pi * random(2)``, and the first pair whose two poses have the
+footprint on no occupied cell (``FootprintChecker.pose_free``) is the query's; after
+``heading_draws`` pairs without one the query is skipped (``MovingAISweepResult.skipped``). Every
+planner and seed of a query plans between the same two poses, with the core's PosePlanner. The two
+optimums stay the point's, as the ``.scen`` file and ``any_angle_optimum`` define them.
 """
 
 from __future__ import annotations
@@ -33,9 +42,11 @@ import numpy as np
 
 from gridnav import _core
 from gridnav.config.movingai_sweep import MovingAISweep
+from gridnav.config.robot import Robot
 from gridnav.pipelines.map_planning import scaled_distances
 from gridnav.config import planner_info
 from gridnav.pipelines.planning import Planner, shortest_path, tree_vertices
+from gridnav.pipelines.pose_planning import PosePlanner, check_tolerance, core_footprint
 from gridnav.pipelines.sweep_engine import Progress, SweepOutcome, SweepTask, run_sweep
 from gridnav.sources.world import check_point_free
 
@@ -53,12 +64,26 @@ class MovingAIQuery:
 
 
 @dataclass(frozen=True)
+class QueryHeadings:
+    """The headings a query's start and goal got (radians counter-clockwise in the map's frame): drawn
+    from ``seed`` (the sweep's heading_seed), the pair ``draw`` (0 = the first) of its stream."""
+
+    seed: int
+    draw: int
+    start_yaw: float
+    goal_yaw: float
+
+
+@dataclass(frozen=True)
 class RunTask:
-    """What a worker needs for one run (picklable, small): the map file and one query, planner, seed."""
+    """What a worker needs for one run (picklable, small): the map file and one query, planner, seed;
+    with a robot, the robot (Robot's fields) and the query's headings."""
 
     map_file: str
     query: MovingAIQuery
     settings: dict[str, Any]  # PlannerSettings' fields, planner and seed included
+    robot: dict[str, Any] | None = None
+    headings: QueryHeadings | None = None
 
 
 @dataclass(frozen=True)
@@ -105,6 +130,37 @@ def read_sweep_queries(map_file: Path, scenario_file: Path, count: int | None) -
     return grid, chosen
 
 
+def heading_generator(seed: int, query: int) -> np.random.Generator:
+    """The stream of one query's headings: independent of the other queries and of which are chosen."""
+    return np.random.default_rng([seed, query])
+
+
+def draw_headings(checker: _core.FootprintChecker, query: MovingAIQuery, seed: int,
+                  draws: int) -> QueryHeadings | None:
+    """The first of ``draws`` heading pairs of the query's stream (see the module's docstring) whose
+    start and goal poses are free for ``checker``'s footprint; None when none is."""
+    rng = heading_generator(seed, query.index)
+    for draw in range(draws):
+        start_yaw, goal_yaw = (float(v) for v in -np.pi + 2.0 * np.pi * rng.random(2))
+        if checker.pose_free((*query.start, start_yaw)) and checker.pose_free((*query.goal, goal_yaw)):
+            return QueryHeadings(seed, draw, start_yaw, goal_yaw)
+    return None
+
+
+def footprint_checker(grid: _core.OccupancyGrid, robot: Robot) -> _core.FootprintChecker:
+    """The check the pose planners make of the robot's poses on ``grid``."""
+    return _core.FootprintChecker(grid, core_footprint(robot), check_tolerance(robot, grid))
+
+
+def query_headings(grid: _core.OccupancyGrid, queries: list[MovingAIQuery],
+                   sweep: MovingAISweep) -> dict[int, QueryHeadings | None]:
+    """Query index -> its headings (None: skipped) for the sweep's robot; empty for a point sweep."""
+    if sweep.robot is None:
+        return {}
+    checker = footprint_checker(grid, sweep.robot)
+    return {q.index: draw_headings(checker, q, sweep.heading_seed, sweep.heading_draws) for q in queries}
+
+
 def run_key(map_name: str, query: int, planner: str, seed: int) -> str:
     return f"run_{_safe(map_name)}_q{query}_{planner}_s{seed}"
 
@@ -118,9 +174,14 @@ def _safe(name: str) -> str:
 
 
 def sweep_tasks(map_file: Path, grid: _core.OccupancyGrid, queries: list[MovingAIQuery],
-                sweep: MovingAISweep) -> list[SweepTask]:
-    """The optimum of each query, then every (query, planner, seed) run, as SweepTasks."""
+                sweep: MovingAISweep, headings: dict[int, QueryHeadings | None] | None = None) -> list[SweepTask]:
+    """The optimum of each query, then every (query, planner, seed) run, as SweepTasks. With a robot,
+    ``headings`` (of ``query_headings``) gives each query's; a query without any is left out."""
     name = map_file.name
+    headings = query_headings(grid, queries, sweep) if headings is None else headings
+    robot = None if sweep.robot is None else sweep.robot.model_dump()
+    if robot is not None:
+        queries = [q for q in queries if headings.get(q.index) is not None]
     scaled = scaled_distances(grid.geometry)
     # A step below the cell size makes the tree crawl (PointlessSettingWarning): on the small maps
     # (under 40 cells a side) the scaled step is held at one cell.
@@ -136,14 +197,20 @@ def sweep_tasks(map_file: Path, grid: _core.OccupancyGrid, queries: list[MovingA
                 # samples at about 10^5 a second.
                 budget = settings["max_iterations"] or settings["time_limit"] * 1e5
                 cost = budget * (1.0 if planner_info(planner).anytime else 0.05)
-                tasks.append(SweepTask(run_key(name, q.index, planner, seed), run_query,
-                                       RunTask(str(map_file), q, settings), _fingerprint(name, q, settings), cost))
+                task = RunTask(str(map_file), q, settings, robot, headings.get(q.index))
+                tasks.append(SweepTask(run_key(name, q.index, planner, seed), run_query, task,
+                                       _fingerprint(name, q, settings, task), cost))
     return tasks
 
 
-def _fingerprint(map_name: str, query: MovingAIQuery, settings: dict[str, Any] | None = None) -> str:
-    """What a task computes, as one string: the map's name, the query, the settings."""
-    return json.dumps({"map": map_name, "query": dataclasses.asdict(query), "settings": settings}, sort_keys=True)
+def _fingerprint(map_name: str, query: MovingAIQuery, settings: dict[str, Any] | None = None,
+                 task: RunTask | None = None) -> str:
+    """What a task computes, as one string: the map's name, the query, the settings (and a robot run's
+    robot and headings: a point run's string is what it was before robots)."""
+    what = {"map": map_name, "query": dataclasses.asdict(query), "settings": settings}
+    if task is not None and task.robot is not None:
+        what.update(robot=task.robot, headings=dataclasses.asdict(task.headings))
+    return json.dumps(what, sort_keys=True)
 
 
 def query_optimum(task: OptimumTask) -> dict[str, Any]:
@@ -157,11 +224,23 @@ def run_query(task: RunTask) -> dict[str, Any]:
     """One planner run on one query: the record of the results files (see io/movingai_results)."""
     grid = _map(task.map_file)
     q = task.query
-    result = Planner(grid, **task.settings).plan(q.start, q.goal)
+    start, goal = run_endpoints(q, task.headings)
+    result = plan_run(grid, task.settings, task.robot, start, goal)
+    poses = {}
+    if task.robot is not None:
+        robot = Robot.model_validate(task.robot)
+        poses = {"robot": robot.kind, "motion": robot.motion, "robot_fields": task.robot,
+                 "heading_seed": task.headings.seed, "heading_draw": task.headings.draw,
+                 "start_yaw": task.headings.start_yaw, "goal_yaw": task.headings.goal_yaw, "segments": None}
+        if result.solved and result.poses is not None:
+            # The curve as driven, exactly: what FootprintChecker.curve_free certifies.
+            curve = result.poses
+            poses["segments"] = {"start": list(curve.start), "kinds": list(curve.kinds),
+                                 "lengths": curve.lengths.tolist(), "radii": curve.radii.tolist()}
     return {
         "map": Path(task.map_file).name, "query": q.index, "bucket": q.bucket,
         "planner": task.settings["planner"], "seed": task.settings["seed"],
-        "start": list(q.start), "goal": list(q.goal),
+        "start": list(start), "goal": list(goal), **poses,
         "success": bool(result.solved),
         "path_length": float(result.path_length) if result.solved else None,
         "octile_optimum": q.octile_optimum,
@@ -175,10 +254,27 @@ def run_query(task: RunTask) -> dict[str, Any]:
     }
 
 
+def run_endpoints(query: MovingAIQuery, headings: QueryHeadings | None) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """The query's start and goal: points, or with headings poses (x, y, yaw)."""
+    if headings is None:
+        return query.start, query.goal
+    return (*query.start, headings.start_yaw), (*query.goal, headings.goal_yaw)
+
+
+def plan_run(grid: _core.OccupancyGrid, settings: dict[str, Any], robot: dict[str, Any] | None,
+             start: tuple[float, ...], goal: tuple[float, ...]) -> _core.PlannerResult:
+    """One run: the core's Planner for a point, its PosePlanner for a robot (Robot's fields)."""
+    if robot is None:
+        return Planner(grid, **settings).plan(start, goal)
+    return PosePlanner(grid, Robot.model_validate(robot), **settings).plan(start, goal)
+
+
 @dataclass
 class MovingAISweepResult:
     """runs: the run records in task order (query, planner, seed); optimums: query index -> the
-    any-angle optimum's record; outcome: how the sweep ran (resumed, retried, failed tasks)."""
+    any-angle optimum's record; outcome: how the sweep ran (resumed, retried, failed tasks).
+    queries: the chosen queries that ran; skipped: those a robot sweep left out, as no heading pair
+    it drew put the footprint on free cells at both ends."""
 
     map_file: Path
     scenario_file: Path
@@ -188,13 +284,26 @@ class MovingAISweepResult:
     optimums: dict[int, dict[str, Any]]
     outcome: SweepOutcome
     total_tasks: int
+    skipped: list[MovingAIQuery] = dataclasses.field(default_factory=list)
 
 
 def prepare_movingai_sweep(map_file: Path, scenario_file: Path,
                            sweep: MovingAISweep) -> tuple[list[MovingAIQuery], list[SweepTask]]:
-    """The chosen queries (checked, see read_sweep_queries) and the sweep's tasks."""
-    grid, queries = read_sweep_queries(map_file, scenario_file, sweep.queries)
-    return queries, sweep_tasks(map_file, grid, queries, sweep)
+    """The chosen queries (checked, see read_sweep_queries) that run and the sweep's tasks: with a
+    robot, the queries without free headings are left out (see ``prepared_sweep``)."""
+    queries, _, tasks = prepared_sweep(map_file, scenario_file, sweep)
+    return queries, tasks
+
+
+def prepared_sweep(map_file: Path, scenario_file: Path,
+                   sweep: MovingAISweep) -> tuple[list[MovingAIQuery], list[MovingAIQuery], list[SweepTask]]:
+    """The queries that run, those skipped (a robot sweep's queries without a free heading pair in
+    heading_draws; none for a point) and the tasks."""
+    grid, chosen = read_sweep_queries(map_file, scenario_file, sweep.queries)
+    headings = query_headings(grid, chosen, sweep)
+    queries = [q for q in chosen if sweep.robot is None or headings[q.index] is not None]
+    skipped = [q for q in chosen if q not in queries]
+    return queries, skipped, sweep_tasks(map_file, grid, queries, sweep, headings)
 
 
 def run_movingai_sweep(map_file: Path, scenario_file: Path, sweep: MovingAISweep, journal: Path, *,
@@ -202,9 +311,11 @@ def run_movingai_sweep(map_file: Path, scenario_file: Path, sweep: MovingAISweep
                        progress: Callable[[Progress], None] | None = None) -> MovingAISweepResult:
     """Read and check the map and the queries, then run every task not yet in ``journal`` (see
     ``run_sweep`` for where). The any-angle optimum joins each run record (None without a path)."""
-    queries, tasks = prepare_movingai_sweep(map_file, scenario_file, sweep)
+    queries, skipped, tasks = prepared_sweep(map_file, scenario_file, sweep)
     outcome = run_sweep(tasks, journal, serial=serial, scheduler=scheduler, workers=workers, progress=progress)
-    return movingai_sweep_result(map_file, scenario_file, sweep, queries, tasks, outcome)
+    result = movingai_sweep_result(map_file, scenario_file, sweep, queries, tasks, outcome)
+    result.skipped = skipped
+    return result
 
 
 def movingai_sweep_result(map_file: Path, scenario_file: Path, sweep: MovingAISweep, queries: list[MovingAIQuery],
@@ -224,7 +335,8 @@ def movingai_sweep_result(map_file: Path, scenario_file: Path, sweep: MovingAISw
 
 def replan(map_file: Path, record: dict[str, Any]) -> _core.PlannerResult:
     """The run of ``record`` again, in this process, for its tree (the records keep only the path)."""
-    return Planner(_map(str(map_file)), **record["settings"]).plan(tuple(record["start"]), tuple(record["goal"]))
+    return plan_run(_map(str(map_file)), record["settings"], record.get("robot_fields"), tuple(record["start"]),
+                    tuple(record["goal"]))
 
 
 @dataclass(frozen=True)
@@ -253,5 +365,7 @@ def pictured_run(result: MovingAISweepResult) -> PicturedRun | None:
     return PicturedRun(_map(str(result.map_file)), record, replan(result.map_file, record), optimum_path)
 
 
-__all__ = ["MovingAIQuery", "MovingAISweepResult", "movingai_sweep_result", "prepare_movingai_sweep", "run_movingai_sweep", "OptimumTask", "RunTask", "chosen_queries", "optimum_key", "query_optimum",
+__all__ = ["QueryHeadings", "draw_headings", "footprint_checker", "heading_generator", "plan_run", "query_headings",
+           "prepared_sweep", "run_endpoints",
+           "MovingAIQuery", "MovingAISweepResult", "movingai_sweep_result", "prepare_movingai_sweep", "run_movingai_sweep", "OptimumTask", "RunTask", "chosen_queries", "optimum_key", "query_optimum",
            "PicturedRun", "pictured_run", "read_sweep_queries", "replan", "run_key", "run_query", "sweep_tasks"]
