@@ -6,6 +6,8 @@
 //   gridnav_plan_bench optimum  PROBLEM [--repeat N]
 //   gridnav_plan_bench nearest  --sizes N1,N2,... [--queries Q] [--linear-queries Q] [--seed S]
 //   gridnav_plan_bench scaling  --iterations N1,N2,... [--seeds N]
+//   gridnav_plan_bench se2      --scenario canonical-car|parking --planners P1,P2,... [--motions M1,M2]
+//                               [--seeds N] [--time-limit S]
 //
 // PROBLEM is `--problem canonical`, or `--map FILE.map --scen FILE.scen --query K [--step S]
 // [--goal-radius R]` for a MovingAI query (defaults: step 10, goal radius 2 cells), or `--map FILE.map
@@ -15,6 +17,9 @@
 // setting V (planner_runs.hpp: a steer distance, or the BIT* family's samples per batch), P@V:B also
 // at goal bias B, so that one process sweeps a planner's settings beside the others; P+shortcut and
 // P+simplify are pipelines, the planner followed by gridnav's shortcut or OMPL's path simplifier.
+// se2 runs a car's scene (se2_problems.hpp) with gridnav's pose planners and OMPL's planners on
+// ReedsSheppStateSpace / DubinsStateSpace, each OMPL planner in both set-ups of se2_runs.hpp, to the
+// first solution, interleaved like compare.
 #include <chrono>
 #include <cstdint>
 #include <stdexcept>
@@ -32,6 +37,8 @@
 #include "nearest_neighbors_timing.hpp"
 #include "planner_runs.hpp"
 #include "planner_scaling.hpp"
+#include "se2_problems.hpp"
+#include "se2_runs.hpp"
 
 using namespace gridnav;
 using namespace gridnav::plan_bench;
@@ -77,6 +84,15 @@ struct NearestOptions {
     long long queries = 10000;
     long long linear_queries = 200;
     std::uint64_t seed = 1;
+};
+
+struct Se2Options {
+    std::string scenario;
+    std::vector<std::string> planners;
+    std::vector<std::string> motions{"reeds-shepp"};
+    int seeds = 5;
+    int first_seed = 1;
+    double time_limit_s = 2.0;
 };
 
 struct ScalingOptions {
@@ -240,6 +256,72 @@ int scaling(const ScalingOptions& o) {
     return 0;
 }
 
+int se2(const Se2Options& o) {
+    ompl::RNG::setSeed(kOmplSeed + static_cast<std::uint_fast32_t>(o.first_seed - 1));
+    const Se2Scene scene = se2_scene_from_name(o.scenario);
+    std::vector<Se2Planner> planners;
+    for (const std::string& name : o.planners) planners.push_back(se2_planner_from_name(name));
+    std::vector<MotionKind> motions;
+    for (const std::string& name : o.motions) {
+        const MotionKind kind = motion_kind_from_name(name);
+        if (kind == MotionKind::PointTurn) throw std::invalid_argument("--motions: reeds-shepp or dubins");
+        if (kind == MotionKind::Dubins && !scene.dubins_applies) {
+            throw std::invalid_argument(scene.name + " cannot be solved driving forward only: no dubins");
+        }
+        motions.push_back(kind);
+    }
+    const GridGeometry& g = scene.grid.geometry();
+    print_json_line(JsonLine{
+        {"kind", "se2_scene"},
+        {"scene", scene.name},
+        {"width", g.width()},
+        {"height", g.height()},
+        {"resolution", g.resolution()},
+        {"footprint", scene.robot.footprint.describe()},
+        {"turning_radius", scene.robot.motion.turning_radius},
+        {"check_tolerance", scene.robot.check_tolerance},
+        {"start", {scene.start.x, scene.start.y, scene.start.yaw}},
+        {"goal", {scene.goal.x, scene.goal.y, scene.goal.yaw}},
+        {"step", scene.step},
+        {"goal_radius", scene.goal_radius},
+        {"time_limit_s", o.time_limit_s},
+    });
+    const Se2Runner runner(scene);
+    for (int seed = o.first_seed; seed < o.first_seed + o.seeds; ++seed) {
+        for (std::size_t k = 0; k < planners.size(); ++k) {
+            const Se2Planner planner = planners[(k + static_cast<std::size_t>(seed)) % planners.size()];
+            std::vector<Se2Setup> setups{Se2Setup::Gridnav};
+            if (!is_gridnav(planner)) setups = {Se2Setup::Certified, Se2Setup::Discrete};
+            for (MotionKind motion : motions) {
+                for (Se2Setup setup : setups) {
+                    const Se2Run r = runner.run(planner, motion, setup, static_cast<std::uint64_t>(seed), o.time_limit_s);
+                    print_json_line(JsonLine{
+                        {"kind", "se2_run"},
+                        {"scene", scene.name},
+                        {"planner", se2_planner_name(planner)},
+                        {"motion", motion_kind_name(motion)},
+                        {"setup", se2_setup_name(setup)},
+                        {"seed", seed},
+                        {"solved", r.solved},
+                        {"time_to_first_solution_s", r.time_to_first_solution_s},
+                        {"first_length", r.first_length},
+                        {"certified_free", r.certified_free},
+                        {"sampled_free", r.sampled_free},
+                        {"edges", r.edges},
+                        {"vertices", r.vertices},
+                        {"motion_checks", r.motion_checks},
+                        {"setting", r.setting},
+                        {"resolution", r.resolution},
+                        {"setup_s", r.setup_s},
+                        {"error", r.error},
+                    });
+                }
+            }
+        }
+    }
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -293,8 +375,29 @@ int main(int argc, char** argv) {
     scaling_command->add_option("--seeds", scaling_options.seeds, "seeds per iteration count")
         ->check(bench_cli::kPositive);
 
+    Se2Options se2_options;
+    CLI::App* se2_command = app.add_subcommand("se2", "a car's scene: gridnav's pose planners beside OMPL's");
+    se2_command->add_option("--scenario", se2_options.scenario, "the scene")
+        ->required()
+        ->check(CLI::IsMember({"canonical-car", "parking"}));
+    se2_command->add_option("--planners", se2_options.planners, "comma-separated: gridnav-rrt-connect, gridnav-rrt, "
+                            "gridnav-hybrid-a-star, ompl-rrtconnect, ompl-rrtstar, ompl-informed-rrtstar, "
+                            "ompl-bitstar, ompl-kpiece1, ompl-sst")
+        ->required()
+        ->delimiter(',')
+        ->check(bench_cli::accepted_by(se2_planner_from_name, "PLANNER"));
+    se2_command->add_option("--motions", se2_options.motions, "comma-separated: reeds-shepp, dubins")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"reeds-shepp", "dubins"}));
+    se2_command->add_option("--seeds", se2_options.seeds, "seeds per planner")->check(bench_cli::kPositive);
+    se2_command->add_option("--first-seed", se2_options.first_seed, "the first seed (and OMPL's generator's)")
+        ->check(bench_cli::kPositive);
+    se2_command->add_option("--time-limit", se2_options.time_limit_s, "seconds before a run fails")
+        ->check(bench_cli::kPositive);
+
     return bench_cli::parse_and_run(app, argc, argv, [&] {
         if (compare_command->parsed()) return compare(compare_options);
+        if (se2_command->parsed()) return se2(se2_options);
         ompl::RNG::setSeed(kOmplSeed);
         if (optimum_command->parsed()) return optimum(optimum_options);
         if (nearest_command->parsed()) return nearest(nearest_options);
