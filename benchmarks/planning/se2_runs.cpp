@@ -45,12 +45,15 @@ constexpr Se2Planner kAllPlanners[] = {
     Se2Planner::OmplBitStar,       Se2Planner::OmplKpiece1, Se2Planner::OmplSst,
 };
 
-// SST keeps its best solution to itself until solve() returns; its first one is read here, so that
-// the run can stop there as every other run does.
+// SST keeps its best solution to itself until solve() returns, an approximate one too (the path to
+// the state nearest the goal); an exact one is read here, so that the run can stop there as every
+// other run does. prevSolution_ runs from its last state back to the start.
 class FirstSolutionSst : public og::SST {
 public:
     using og::SST::SST;
-    bool has_solution() const { return !prevSolution_.empty(); }
+    bool has_exact_solution() const {
+        return !prevSolution_.empty() && pdef_->getGoal()->isSatisfied(prevSolution_.front());
+    }
 };
 
 Robot with_motion(const Robot& robot, MotionKind kind) {
@@ -233,7 +236,7 @@ Se2Run Se2Runner::run_ompl(Se2Planner planner, const Robot& robot, Se2Setup setu
         }
         default: {
             auto q = std::make_shared<FirstSolutionSst>(si);
-            has_solution = [q]() { return q->has_solution(); };
+            has_solution = [q]() { return q->has_exact_solution(); };
             range = [q]() { return q->getRange(); };
             p = q;
             break;
