@@ -52,12 +52,25 @@ bool CertifiedMotionValidator::checkMotion(const ob::State* s1, const ob::State*
             blocked_fraction = mid;
         }
     }
-    last_valid.second = free_fraction;
+    // The state returned must be what a planner's edge to it is: the shortest curve from s1 to it,
+    // which may be another curve than the prefix where two words tie in length. Certified as such,
+    // backing off toward s1 until it is.
+    Pose2 end = pose_of(s1);
+    double fraction = 0.0;
+    for (double f = free_fraction; f > 1.0 / 65536.0; f *= 0.5) {
+        const Pose2 p = truncate_by_cost(model_, curve, f * length).end();
+        const Pose2 wrapped{p.x, p.y, wrap_angle(p.yaw)};
+        if (checker_.curve_free(shortest_curve(model_, pose_of(s1), wrapped))) {
+            end = wrapped;
+            fraction = f;
+            break;
+        }
+    }
+    last_valid.second = fraction;
     if (last_valid.first != nullptr) {
-        const Pose2 p = free_fraction > 0.0 ? truncate_by_cost(model_, curve, free_fraction * length).end() : pose_of(s1);
         auto* se2 = last_valid.first->as<ob::SE2StateSpace::StateType>();
-        se2->setXY(p.x, p.y);
-        se2->setYaw(wrap_angle(p.yaw));
+        se2->setXY(end.x, end.y);
+        se2->setYaw(end.yaw);
     }
     return false;
 }

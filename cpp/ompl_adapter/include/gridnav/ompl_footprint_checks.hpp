@@ -38,10 +38,11 @@ public:
 
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
 
-    // The longest free prefix of the curve, by bisection of its length on the certified check (a
-    // prefix of a shortest curve is the shortest curve to its end, so the state returned is what the
-    // space interpolates there): last_valid.second the fraction (to 2^-16), last_valid.first (when
-    // given) the pose there. KPIECE1 extends its tree by that state.
+    // The longest free prefix of the curve, by bisection of its length on the certified check (to
+    // 2^-16): last_valid.second the fraction, last_valid.first (when given) the pose at its end.
+    // KPIECE1 adds that state to its tree with an edge from s1, i.e. the shortest curve from s1 to
+    // it, which need not be the prefix where two curves tie in length: the state is returned only
+    // once that curve is certified free too, halving the fraction until it is (0 and s1 otherwise).
     bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                      std::pair<ompl::base::State*, double>& last_valid) const override;
 
