@@ -617,19 +617,20 @@ def time_table(pr: ProblemResult) -> str:
 
 
 def headline_table(results: list[ProblemResult], entries: dict[str, dict[str, dict[str, Any]]]) -> str:
-    rows = []
-    for pr in results:
-        row = [pr.p.name]
-        for w in THRESHOLDS:
-            e = entries[pr.p.name][pct_key(w)]
-            row += [f"{label(e['gridnav_method'])}: {ms_text(e['gridnav_s'])}",
-                    f"{label(e['ompl_method'])}: {ms_text(e['ompl_s'])}", ratio_text(e)]
-        rows.append(row)
-    return markdown_table(["problem", "gridnav's best to 1 % (median ms)", "OMPL's best to 1 %", "OMPL / gridnav",
-                           "gridnav's best to 0.1 % (median ms)", "OMPL's best to 0.1 %", "OMPL / gridnav"], rows)
+    return threshold_table(results, entries, ["gridnav's best to 1 % (median ms)", "OMPL's best to 1 %", "OMPL / gridnav",
+                                              "gridnav's best to 0.1 % (median ms)", "OMPL's best to 0.1 %",
+                                              "OMPL / gridnav"])
 
 
 def defaults_table(results: list[ProblemResult], entries: dict[str, dict[str, dict[str, Any]]]) -> str:
+    return threshold_table(results, entries, ["gridnav at defaults, to 1 %", "OMPL at defaults, to 1 %", "OMPL / gridnav",
+                                              "gridnav at defaults, to 0.1 %", "OMPL at defaults, to 0.1 %",
+                                              "OMPL / gridnav"])
+
+
+def threshold_table(results: list[ProblemResult], entries: dict[str, dict[str, dict[str, Any]]],
+                    columns: list[str]) -> str:
+    """Per problem and threshold: each side's method, its median time and the ratio, under ``columns``."""
     rows = []
     for pr in results:
         row = [pr.p.name]
@@ -638,8 +639,7 @@ def defaults_table(results: list[ProblemResult], entries: dict[str, dict[str, di
             row += [f"{label(e['gridnav_method'])}: {ms_text(e['gridnav_s'])}",
                     f"{label(e['ompl_method'])}: {ms_text(e['ompl_s'])}", ratio_text(e)]
         rows.append(row)
-    return markdown_table(["problem", "gridnav at defaults, to 1 %", "OMPL at defaults, to 1 %", "OMPL / gridnav",
-                           "gridnav at defaults, to 0.1 %", "OMPL at defaults, to 0.1 %", "OMPL / gridnav"], rows)
+    return markdown_table(["problem", *columns], rows)
 
 
 def pct_key(within: float) -> str:
