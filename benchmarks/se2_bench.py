@@ -46,10 +46,13 @@ def fmt_time(t: float) -> str:
     return "-" if math.isinf(t) else f"{t * 1e3:.2f} ms"
 
 
-def scene_runs(exe: Path, scene: str, motions: list[str], seeds: int, limit: float) -> tuple[Run, list[Run]]:
-    """The scene's header and runs; see the module's docstring for Dubins."""
+def scene_runs(exe: Path, scene: str, motions: list[str], seeds: int, limit: float,
+               step_fraction: float | None = None) -> tuple[Run, list[Run]]:
+    """The scene's header and runs; see the module's docstring for Dubins. ``step_fraction``: gridnav's
+    step as that fraction of the map's diagonal (OMPL's default range is 0.2 of it), else the scene's."""
+    extra = {} if step_fraction is None else {"gridnav_step_fraction": step_fraction}
     lines = run_bench(exe, "se2", scenario=scene, planners=GRIDNAV + OMPL, motions=["reeds-shepp"], seeds=seeds,
-                      time_limit=limit)
+                      time_limit=limit, **extra)
     header = next(line for line in lines if line["kind"] == "se2_scene")
     runs = [line for line in lines if line["kind"] == "se2_run"]
     if "dubins" in motions:
@@ -103,12 +106,15 @@ def main() -> int:
     parser.add_argument("--bench-exe", type=Path, default=Path("build/bench/gridnav_plan_bench"))
     parser.add_argument("--seeds", type=int, default=5)
     parser.add_argument("--time-limit", type=float, default=1.5, help="seconds before a run fails")
+    parser.add_argument("--gridnav-step-fraction", type=float, default=None,
+                        help="gridnav's step as a fraction of the map's diagonal (OMPL's default range is 0.2 of it); "
+                             "default: the scene's own step")
     args = parser.parse_args()
 
     ratios = []
     for scene, motions in SCENES.items():
         started = time.perf_counter()
-        header, runs = scene_runs(args.bench_exe, scene, motions, args.seeds, args.time_limit)
+        header, runs = scene_runs(args.bench_exe, scene, motions, args.seeds, args.time_limit, args.gridnav_step_fraction)
         discrete = next((r["resolution"] for r in runs if r["setup"] == "discrete"), math.nan)
         print(f"\n== {scene}: {header['width']} x {header['height']} cells of {header['resolution']:g}, "
               f"{header['footprint']}, R {header['turning_radius']:g}, gridnav step {header['step']:g}, "

@@ -21,6 +21,8 @@
 // ReedsSheppStateSpace / DubinsStateSpace, each OMPL planner in both set-ups of se2_runs.hpp, to the
 // first solution, interleaved like compare.
 #include <chrono>
+#include <limits>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -93,6 +95,9 @@ struct Se2Options {
     int seeds = 5;
     int first_seed = 1;
     double time_limit_s = 2.0;
+    // gridnav's step as a fraction of the map's diagonal (OMPL's default range is 0.2 of it); NaN: the
+    // scene's own step.
+    double gridnav_step_fraction = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct ScalingOptions {
@@ -258,7 +263,11 @@ int scaling(const ScalingOptions& o) {
 
 int se2(const Se2Options& o) {
     ompl::RNG::setSeed(kOmplSeed + static_cast<std::uint_fast32_t>(o.first_seed - 1));
-    const Se2Scene scene = se2_scene_from_name(o.scenario);
+    Se2Scene scene = se2_scene_from_name(o.scenario);
+    if (std::isfinite(o.gridnav_step_fraction)) {
+        const GridGeometry& sg = scene.grid.geometry();
+        scene.step = o.gridnav_step_fraction * std::hypot(sg.width() * sg.resolution(), sg.height() * sg.resolution());
+    }
     std::vector<Se2Planner> planners;
     for (const std::string& name : o.planners) planners.push_back(se2_planner_from_name(name));
     std::vector<MotionKind> motions;
@@ -391,6 +400,9 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"reeds-shepp", "dubins"}));
     se2_command->add_option("--seeds", se2_options.seeds, "seeds per planner")->check(bench_cli::kPositive);
     se2_command->add_option("--first-seed", se2_options.first_seed, "the first seed (and OMPL's generator's)")
+        ->check(bench_cli::kPositive);
+    se2_command->add_option("--gridnav-step-fraction", se2_options.gridnav_step_fraction,
+                            "gridnav's step as a fraction of the map's diagonal (OMPL's default range: 0.2)")
         ->check(bench_cli::kPositive);
     se2_command->add_option("--time-limit", se2_options.time_limit_s, "seconds before a run fails")
         ->check(bench_cli::kPositive);
