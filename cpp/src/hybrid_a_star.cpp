@@ -76,6 +76,7 @@ public:
           geometry_(grid_.geometry()), field_(goal_distance_field(grid_, p.goal.state)),
           closed_(static_cast<std::size_t>(geometry_.cell_count()) * kHybridHeadingBins, false) {
         make_primitives();
+        cost_primitives();
         best_g_.reserve(1 << 16);
     }
 
@@ -106,7 +107,7 @@ public:
                 break;
             }
             if (try_analytic(e.index, expansions)) break;
-            for (const CurveSegment& primitive : primitives_) expand(e.index, primitive);
+            for (std::size_t k = 0; k < primitives_.size(); ++k) expand(e.index, k);
         }
         r_.iterations = expansions;
         finish();
@@ -143,6 +144,14 @@ private:
                 back.length = -back.length;
                 primitives_.push_back(back);
             }
+        }
+    }
+
+    // A primitive's cost depends on its kind, length and direction only, not on where it is driven:
+    // computed once, not at every expansion.
+    void cost_primitives() {
+        for (const CurveSegment& primitive : primitives_) {
+            primitive_costs_.push_back(curve_cost(model_, Curve{Pose2{}, {primitive}}));
         }
     }
 
@@ -199,11 +208,12 @@ private:
         open_.push(Entry{node.g + h, order_++, nodes_.size() - 1, b});
     }
 
-    void expand(std::size_t i, const CurveSegment& primitive) {
+    void expand(std::size_t i, std::size_t k) {
         const Node& from = nodes_[i];
+        const CurveSegment& primitive = primitives_[k];
         if (!p_.validity.checker().segment_free(from.pose, primitive)) return;
         const int direction = primitive.kind == SegmentKind::TurnInPlace ? 0 : (primitive.length > 0.0 ? 1 : -1);
-        double g = from.g + curve_cost(model_, Curve{from.pose, {primitive}});
+        double g = from.g + primitive_costs_[k];
         if (direction != 0 && from.direction != 0 && direction != from.direction) g += model_.gear_change_cost;
         add(Node{advance(from.pose, primitive, primitive.length), g, static_cast<long long>(i), primitive, direction});
     }
@@ -270,6 +280,7 @@ private:
     std::vector<double> field_;
     std::vector<bool> closed_;  // one bit a bin: cells x headings
     std::vector<CurveSegment> primitives_;
+    std::vector<double> primitive_costs_;  // primitives_[k]'s cost under the model
     std::vector<Node> nodes_;
     std::vector<Pose2> expanded_;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_;
